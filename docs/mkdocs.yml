@@ -1,0 +1,23 @@
+site_name: robolang
+site_description: AL and AML robot programming on real kinematics
+docs_dir: pages
+site_dir: site
+strict: true
+theme:
+  name: mkdocs
+nav:
+  - Home: index.md
+  - Spatial math: spatial-math.md
+  - Robot library: robots.md
+  - Units: units.md
+  - Command line: cli.md
+markdown_extensions:
+  - toc:
+      permalink: true
+  - tables
+  - fenced_code
+  - admonition
+validation:
+  omitted_files: warn
+  absolute_links: warn
+  unrecognized_links: warn

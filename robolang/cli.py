@@ -1,0 +1,230 @@
+"""Command-line interface: ``robolang robots | fk | urdf | ik …``; the only module that prints.
+
+Numbers on the command line are the seed's convention: degrees and millimetres in and out
+(prismatic joints in millimetres). Exit codes: 0 success, 2 bad arguments or input
+(one-line message, never a traceback), 3 no IK solution, 70 internal error.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+import traceback
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, NoReturn
+
+import numpy as np
+
+from robolang import __version__
+from robolang.spatial.types import FloatArray
+
+if TYPE_CHECKING:
+    from robolang.kinematics.robot import Robot
+
+EXIT_OK = 0
+EXIT_USAGE = 2
+EXIT_NO_SOLUTION = 3
+EXIT_INTERNAL = 70
+
+
+class UsageError(Exception):
+    """A bad argument or input file; the message is printed as one line, exit 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        raise UsageError(f"{message} (see '{self.prog} --help')")
+
+
+def _number(text: str, what: str) -> float:
+    try:
+        value = float(text.replace("−", "-"))
+    except ValueError:
+        raise UsageError(f"{what}: {text!r} is not a number") from None
+    if not math.isfinite(value):
+        raise UsageError(f"{what}: {text!r} is not a finite number")
+    return value
+
+
+def _load_robot(name: str) -> Robot:
+    from robolang.kinematics.robot import RobotModelError, robot
+
+    try:
+        return robot(name)
+    except RobotModelError as exc:
+        raise UsageError(str(exc)) from None
+
+
+def _fmt_value(v: float, unit: str) -> str:
+    return f"{v:g} {unit}"
+
+
+def _joint_values(robot: Robot, texts: Sequence[str], allow_out_of_range: bool) -> FloatArray:
+    if len(texts) != robot.dof:
+        raise UsageError(
+            f"{robot.name} has {robot.dof} joints ({robot.joint_types}), got {len(texts)} value"
+            f"{'' if len(texts) == 1 else 's'}"
+        )
+    shown = [_number(t, f"Q{i + 1}") for i, t in enumerate(texts)]
+    q = robot.from_display(shown)
+    for v in robot.limit_violations(q):
+        joint = robot.joints[v.index]
+        scale, unit = joint.display_scale, joint.unit
+        message = (
+            f"joint {v.index + 1} ({joint.name}) = {_fmt_value(shown[v.index], unit)} is outside "
+            f"its range {v.lower * scale:g} … {v.upper * scale:g} {unit}"
+        )
+        if not allow_out_of_range:
+            raise UsageError(message + " (use --allow-out-of-range to compute anyway)")
+        _warn(message)
+    return q
+
+
+def _warn(message: str) -> None:
+    print(f"robolang: warning: {message}", file=sys.stderr)
+
+
+def _clean(x: float, digits: int = 9) -> float:
+    r = round(float(x), digits)
+    return 0.0 if r == 0 else r
+
+
+def _matrix_mm(t: FloatArray) -> list[list[float]]:
+    out = np.array(t, dtype=float)
+    out[:3, 3] *= 1000.0
+    return [[_clean(v) for v in row] for row in out]
+
+
+def _matrix_text(t: FloatArray) -> str:
+    m = _matrix_mm(t)
+    return "\n".join(
+        f"  [{row[0]:10.6f} {row[1]:10.6f} {row[2]:10.6f} {row[3]:12.4f} ]" for row in m
+    )
+
+
+# ------------------------------------------------------------------------------ commands
+
+
+def _cmd_robots(args: argparse.Namespace) -> int:
+    from robolang.kinematics.robot import available_robots, robot
+
+    models = [robot(n) for n in available_robots()]
+    if args.json:
+        print(json.dumps([
+            {"name": r.name, "title": r.title, "dof": r.dof, "joint_types": r.joint_types,
+             "postures": sorted(r.postures), "ik": r.ik_solver}
+            for r in models
+        ], indent=2))
+        return EXIT_OK
+    print(f"{'name':<12} {'dof':>3}  {'joints':<7} description")
+    for r in models:
+        print(f"{r.name:<12} {r.dof:>3}  {r.joint_types:<7} {r.title}")
+    return EXIT_OK
+
+
+def _cmd_fk(args: argparse.Namespace) -> int:
+    robot = _load_robot(args.robot)
+    q = _joint_values(robot, args.q, args.allow_out_of_range)
+    shown = robot.to_display(q)
+    if args.frames:
+        frames = robot.fk_all(q)[1 : robot.dof + 1]
+        labelled = [(f"0T{i}", t) for i, t in enumerate(frames, start=1)]
+        if robot.tool_matrix != tuple(tuple(r) for r in np.eye(4).tolist()):
+            labelled.append(("0Ttool", robot.fk_all(q)[-1]))
+    else:
+        labelled = [(f"0T{robot.dof}", robot.fk(q))]
+    if args.json:
+        doc: dict[str, object] = {
+            "robot": robot.name,
+            "q": [_clean(v) for v in shown],
+            "joint_units": [j.unit for j in robot.joints],
+            "T": _matrix_mm(labelled[-1][1] if not args.frames else robot.fk(q)),
+            "length_unit": "mm",
+        }
+        if args.frames:
+            doc["frames"] = {label: _matrix_mm(t) for label, t in labelled}
+        print(json.dumps(doc, indent=2))
+        return EXIT_OK
+    values = " ".join(f"{v:g}" for v in shown)
+    print(f"{robot.name}  q = ({values})  [{', '.join(j.unit for j in robot.joints)}]")
+    for label, t in labelled:
+        print(f"{label}  (n s a p; p in mm)")
+        print(_matrix_text(t))
+    return EXIT_OK
+
+
+def _cmd_urdf(args: argparse.Namespace) -> int:
+    robot = _load_robot(args.robot)
+    text = robot.urdf()
+    if args.output is None:
+        sys.stdout.write(text)
+        return EXIT_OK
+    try:
+        with open(args.output, "w", encoding="utf-8") as fh:
+            fh.write(text)
+    except OSError as exc:
+        raise UsageError(f"cannot write {args.output}: {exc.strerror}") from None
+    print(f"wrote {args.output}", file=sys.stderr)
+    return EXIT_OK
+
+
+# ------------------------------------------------------------------------------ parser
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of the ``robolang`` command."""
+    parser = _Parser(
+        prog="robolang",
+        description="AL and AML robot programming on real kinematics (degrees and mm on the CLI).",
+    )
+    parser.add_argument("--version", action="version", version=f"robolang {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+
+    p = sub.add_parser("robots", help="list the robot models")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=_cmd_robots)
+
+    p = sub.add_parser("fk", help="forward kinematics: print 0Tn for joint values Q1..Qn")
+    p.add_argument("robot", help="model name or a model .toml file")
+    p.add_argument("q", nargs="*", metavar="Q", help="joint values (deg; mm for prismatic)")
+    p.add_argument("--frames", action="store_true", help="print every 0Ti")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.add_argument("--allow-out-of-range", action="store_true",
+                   help="warn instead of failing on values outside the joint ranges")
+    p.set_defaults(func=_cmd_fk)
+
+    p = sub.add_parser("urdf", help="print the URDF generated from the DH table")
+    p.add_argument("robot", help="model name or a model .toml file")
+    p.add_argument("-o", "--output", help="write to this file instead of stdout")
+    p.set_defaults(func=_cmd_urdf)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the CLI with ``argv`` (default ``sys.argv[1:]``) and return the exit code."""
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+        if getattr(args, "func", None) is None:
+            parser.print_help()
+            return EXIT_USAGE
+        return int(args.func(args))
+    except UsageError as exc:
+        print(f"robolang: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print("robolang: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return EXIT_OK
+    except Exception as exc:  # an interpreter bug, never a user mistake
+        print(f"robolang: internal error, please report: {type(exc).__name__}: {exc}",
+              file=sys.stderr)
+        if os.environ.get("ROBOLANG_DEBUG"):
+            traceback.print_exc()
+        else:
+            print("  (set ROBOLANG_DEBUG=1 for the traceback)", file=sys.stderr)
+        return EXIT_INTERNAL

@@ -1,0 +1,27 @@
+"""Shared test helpers: pose comparison with a readable failure, joint-vector strategies."""
+
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import strategies as st
+
+from robolang.kinematics.robot import Robot
+
+
+def assert_pose_close(actual: np.ndarray, expected: np.ndarray, tol: float = 1e-9) -> None:
+    err = float(np.max(np.abs(np.asarray(actual) - np.asarray(expected))))
+    if err > tol:
+        np.set_printoptions(precision=6, suppress=True)
+        raise AssertionError(
+            f"poses differ by {err:.3g} (tolerance {tol:g})\nactual:\n{actual}\nexpected:\n{expected}"
+        )
+
+
+def joint_vectors(robot: Robot, margin: float = 0.0) -> st.SearchStrategy[np.ndarray]:
+    """Joint vectors uniformly inside the robot's limits (shrunk by ``margin`` each side)."""
+    return st.tuples(
+        *(st.floats(j.lower + margin, j.upper - margin, allow_nan=False) for j in robot.joints)
+    ).map(lambda t: np.array(t, dtype=float))
+
+
+angles = st.floats(-np.pi, np.pi, allow_nan=False)

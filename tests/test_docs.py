@@ -1,0 +1,103 @@
+"""Documentation cannot rot: the site builds strictly and every code block in it runs.
+
+* ``python`` blocks of a page run in order in one namespace;
+* ``console`` blocks: each ``$ robolang …`` line runs as a subprocess; the lines after it, up
+  to the next ``$``, are its expected stdout+stderr, and an optional last ``[exit N]`` line
+  is its expected exit code (default 0);
+* ``toml`` blocks of the robot page are loaded as robot model files.
+"""
+
+from __future__ import annotations
+
+import re
+import shlex
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import REPO
+
+PAGES = sorted((REPO / "docs" / "pages").glob("*.md"))
+DOCUMENTS = [*PAGES, REPO / "README.md"]
+FENCE = re.compile(r"^```(\w*)[^\n]*\n(.*?)^```", re.MULTILINE | re.DOTALL)
+
+
+def _blocks(kind: str) -> list[tuple[str, int, str]]:
+    out = []
+    for page in DOCUMENTS:
+        text = page.read_text(encoding="utf-8")
+        for m in FENCE.finditer(text):
+            if m.group(1) == kind:
+                out.append((page.name, text.count("\n", 0, m.start()) + 1, m.group(2)))
+    return out
+
+
+def test_there_are_pages() -> None:
+    assert {p.name for p in PAGES} >= {"index.md", "spatial-math.md", "robots.md", "units.md",
+                                       "cli.md"}
+
+
+def test_mkdocs_builds_without_warnings(tmp_path: Path) -> None:
+    proc = subprocess.run(
+        [sys.executable, "-m", "mkdocs", "build", "--strict", "-f",
+         str(REPO / "docs" / "mkdocs.yml"), "-d", str(tmp_path / "site")],
+        capture_output=True, text=True, timeout=300,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert "WARNING" not in proc.stderr
+    assert (tmp_path / "site" / "spatial-math" / "index.html").is_file()
+
+
+@pytest.mark.parametrize("page", [p.name for p in DOCUMENTS if "```python" in p.read_text("utf-8")])
+def test_python_blocks_run(page: str) -> None:
+    namespace: dict[str, object] = {"__name__": f"docs_{page}"}
+    for name, line, code in _blocks("python"):
+        if name != page:
+            continue
+        try:
+            exec(compile(code, f"{page}:{line}", "exec"), namespace)
+        except Exception as exc:
+            raise AssertionError(f"docs/pages/{page}:{line}: block failed: {exc!r}") from exc
+
+
+CONSOLE = _blocks("console")
+
+
+@pytest.mark.parametrize(("page", "line", "block"), CONSOLE,
+                         ids=[f"{p}:{n}" for p, n, _ in CONSOLE])
+def test_console_blocks_match(page: str, line: int, block: str, tmp_path: Path) -> None:
+    lines = block.splitlines()
+    starts = [i for i, text in enumerate(lines) if text.startswith("$ ")]
+    assert starts and starts[0] == 0, f"{page}:{line}: a console block starts with '$ '"
+    for k, start in enumerate(starts):
+        end = starts[k + 1] if k + 1 < len(starts) else len(lines)
+        argv = shlex.split(lines[start][2:])
+        assert argv[0] == "robolang", f"{page}:{line}: only robolang commands are run"
+        expected = lines[start + 1 : end]
+        code = 0
+        if expected and (m := re.fullmatch(r"\[exit (\d+)\]", expected[-1])):
+            code = int(m.group(1))
+            expected = expected[:-1]
+        proc = subprocess.run([sys.executable, "-m", "robolang", *argv[1:]],
+                              capture_output=True, text=True, timeout=120, cwd=tmp_path)
+        got = (proc.stdout + proc.stderr).rstrip("\n").splitlines()
+        assert [g.rstrip() for g in got] == [e.rstrip() for e in expected], (
+            f"{page}:{line + 1 + start}: output of {lines[start]!r} differs"
+        )
+        assert proc.returncode == code, f"{page}:{line + 1 + start}: exit {proc.returncode}"
+
+
+TOML = _blocks("toml")
+
+
+@pytest.mark.parametrize(("page", "line", "block"), TOML, ids=[f"{p}:{n}" for p, n, _ in TOML])
+def test_toml_blocks_are_valid_robot_models(page: str, line: int, block: str,
+                                            tmp_path: Path) -> None:
+    import robolang
+
+    path = tmp_path / "model.toml"
+    path.write_text(block, encoding="utf-8")
+    arm = robolang.robot(str(path))
+    assert arm.dof >= 1
