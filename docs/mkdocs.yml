@@ -9,6 +9,7 @@ nav:
   - Home: index.md
   - Spatial math: spatial-math.md
   - Robot library: robots.md
+  - Inverse kinematics: inverse-kinematics.md
   - Units: units.md
   - Command line: cli.md
 markdown_extensions:

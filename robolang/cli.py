@@ -1,4 +1,4 @@
-"""Command-line interface: ``robolang robots | fk | urdf | ik …``; the only module that prints.
+"""Command-line interface: ``robolang robots | fk | ik | urdf …``; the only module that prints.
 
 Numbers on the command line are the seed's convention: degrees and millimetres in and out
 (prismatic joints in millimetres). Exit codes: 0 success, 2 bad arguments or input
@@ -171,6 +171,89 @@ def _cmd_urdf(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _target_from_args(args: argparse.Namespace) -> FloatArray:
+    from robolang.spatial.homogeneous import homogeneous
+    from robolang.spatial.representations import euler_zyz_to_rot, rpy_to_rot
+    from robolang.spatial.validate import require_rigid_transform
+
+    if args.matrix is not None:
+        values = [_number(t, f"--matrix value {i + 1}") for i, t in enumerate(args.matrix)]
+        t = np.array(values).reshape(4, 4)
+        t[:3, 3] /= 1000.0
+        try:
+            return require_rigid_transform(t)
+        except ValueError as exc:
+            raise UsageError(f"--matrix: {exc}") from None
+    spec = args.pose if args.pose is not None else args.euler
+    flag = "--pose" if args.pose is not None else "--euler"
+    x, y, z, a, b, c = (_number(t, f"{flag} value {i + 1}") for i, t in enumerate(spec))
+    angles = (math.radians(a), math.radians(b), math.radians(c))
+    rot = rpy_to_rot(*angles) if args.pose is not None else euler_zyz_to_rot(*angles)
+    return homogeneous(rot, (x / 1000.0, y / 1000.0, z / 1000.0))
+
+
+def _config_json(cfg: object) -> dict[str, str | None]:
+    return {
+        key: (None if getattr(cfg, key) is None else getattr(cfg, key).value)
+        for key in ("arm", "elbow", "wrist")
+    }
+
+
+def _cmd_ik(args: argparse.Namespace) -> int:
+    from robolang.kinematics.ik import ArmConfig, IKStatus
+
+    robot = _load_robot(args.robot)
+    target = _target_from_args(args)
+    config = None
+    if args.config is not None:
+        try:
+            config = ArmConfig.parse(args.config)
+        except ValueError as exc:
+            raise UsageError(f"--config: {exc}") from None
+    near = None
+    if args.near is not None:
+        near = _joint_values(robot, args.near, allow_out_of_range=True)
+    try:
+        result = robot.ik(target, config=config, near=near, position_only=args.position_only)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    chosen = result.q
+    listed: list[tuple[FloatArray, object, bool]] = []
+    if args.all:
+        listed = [(s.q, s.config, s.within_limits) for s in result.solutions]
+    elif chosen is not None:
+        listed = [(chosen, result.config, True)]
+    has_solution = chosen is not None
+    if args.json:
+        doc = {
+            "robot": robot.name,
+            "status": result.status.value,
+            "message": result.message,
+            "solutions": [
+                {"q": [_clean(v) for v in robot.to_display(q)], "config": _config_json(cfg),
+                 "within_limits": bool(inside),
+                 "chosen": chosen is not None and bool(np.allclose(q, chosen))}
+                for q, cfg, inside in listed
+            ],
+            "joint_units": [j.unit for j in robot.joints],
+            "angle_unit": "deg",
+            "length_unit": "mm",
+        }
+        print(json.dumps(doc, indent=2))
+    else:
+        status = result.status.value + (f": {result.message}" if result.message else "")
+        print(f"{robot.name}  {status}")
+        units = ", ".join(j.unit for j in robot.joints)
+        for q, cfg, inside in listed:
+            mark = "*" if chosen is not None and np.allclose(q, chosen) else " "
+            values = " ".join(f"{v:9.4f}" for v in robot.to_display(q))
+            limits = "" if inside else "  (outside the joint limits)"
+            print(f" {mark} q = ({values})  [{units}]  {cfg}{limits}")
+    if result.status is IKStatus.NOT_CONVERGED or not has_solution:
+        return EXIT_NO_SOLUTION
+    return EXIT_OK
+
+
 # ------------------------------------------------------------------------------ parser
 
 
@@ -195,6 +278,23 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--allow-out-of-range", action="store_true",
                    help="warn instead of failing on values outside the joint ranges")
     p.set_defaults(func=_cmd_fk)
+
+    p = sub.add_parser("ik", help="inverse kinematics: joint values for a tool pose (mm, deg)")
+    p.add_argument("robot", help="model name or a model .toml file")
+    target = p.add_mutually_exclusive_group(required=True)
+    target.add_argument("--matrix", nargs=16, metavar="M",
+                        help="the 4x4 tool pose, row-major, translation in mm")
+    target.add_argument("--pose", nargs=6, metavar=("X", "Y", "Z", "ROLL", "PITCH", "YAW"),
+                        help="position (mm) and roll-pitch-yaw (deg; roll about z, as the course)")
+    target.add_argument("--euler", nargs=6, metavar=("X", "Y", "Z", "PHI", "THETA", "PSI"),
+                        help="position (mm) and Euler ZYZ angles (deg)")
+    p.add_argument("--config", help="indicators, e.g. LEFTY,ABOVE,NOFLIP (any subset)")
+    p.add_argument("--near", nargs="+", metavar="Q",
+                   help="the current joint values (deg; mm for prismatic): pick the nearest")
+    p.add_argument("--all", action="store_true", help="list every solution")
+    p.add_argument("--position-only", action="store_true", help="ignore the orientation")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=_cmd_ik)
 
     p = sub.add_parser("urdf", help="print the URDF generated from the DH table")
     p.add_argument("robot", help="model name or a model .toml file")

@@ -36,7 +36,7 @@ def _blocks(kind: str) -> list[tuple[str, int, str]]:
 
 def test_there_are_pages() -> None:
     assert {p.name for p in PAGES} >= {"index.md", "spatial-math.md", "robots.md", "units.md",
-                                       "cli.md"}
+                                       "inverse-kinematics.md", "cli.md"}
 
 
 def test_mkdocs_builds_without_warnings(tmp_path: Path) -> None:

@@ -22,6 +22,7 @@ import numpy as np
 
 from robolang import units
 from robolang.kinematics.dh import DHRow, JointType, fk_batch
+from robolang.kinematics.ik.types import ArmConfig, IKResult
 from robolang.resources import models_dir
 from robolang.spatial.homogeneous import homogeneous
 from robolang.spatial.rotation import rot_axis
@@ -207,6 +208,46 @@ class Robot:
             self.rows, np.atleast_2d(qa), self._base_or_none(), self._tool_or_none(), True
         )
         return np.asarray(frames[0] if single else frames, dtype=np.float64)
+
+    # --- inverse kinematics ------------------------------------------------------------
+    def ik(self, target: FloatArray, config: ArmConfig | None = None,
+           near: FloatArray | Iterable[float] | None = None,
+           position_only: bool = False) -> IKResult:
+        """Joint values that put the tool at ``target`` (world ← tool, 4x4).
+
+        ``config`` requests indicators (e.g. ``ArmConfig.parse("LEFTY,ABOVE,NOFLIP")``);
+        ``near`` is the current configuration (default: the ``ready`` posture); the
+        nearest valid solution is chosen (see :mod:`robolang.kinematics.ik.solve`).
+        ``position_only`` ignores the orientation (for arms with fewer than 6 joints it
+        is usually what you want). Never raises for an unreachable pose: the result's
+        ``status`` and ``message`` say why there is no solution. Raises ``ValueError``
+        for malformed arguments.
+        """
+        from robolang.kinematics.ik.solve import solve
+
+        near_q = None if near is None else np.asarray(list(near) if not isinstance(
+            near, np.ndarray) else near, dtype=np.float64)
+        return solve(self, target, config, near_q, position_only)
+
+    def ik_all(self, target: FloatArray) -> Any:
+        """Every closed-form solution.
+
+        For one pose (4, 4): a list of :class:`IKSolution` (each with ``within_limits``).
+        For N poses (N, 4, 4): ``(q, valid)`` arrays of shapes (N, S, n) and (N, S),
+        vectorised (S = 8 for the PUMA); ``valid`` = exists and within the joint limits.
+        """
+        from robolang.kinematics.ik.solve import solve, solve_all_batch
+
+        t = np.asarray(target, dtype=np.float64)
+        if t.ndim == 3:
+            return solve_all_batch(self, t)
+        return list(solve(self, t).solutions)
+
+    def config_of(self, q: FloatArray | Iterable[float]) -> ArmConfig:
+        """The configuration indicators (ARM, ELBOW, WRIST) of joint values ``q``."""
+        from robolang.kinematics.ik.solve import config_of
+
+        return config_of(self, np.asarray(q, dtype=np.float64))
 
     def urdf(self) -> str:
         """URDF text of this robot (see :mod:`robolang.kinematics.urdf`)."""

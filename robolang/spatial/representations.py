@@ -15,9 +15,10 @@ Conventions (documented choices, as in Fu, González & Lee, the seed's source):
   about z*). This is the same matrix as the aerospace/ROS ``Rz(yaw)·Ry(pitch)·Rx(roll)``
   with the names roll and yaw exchanged. The inverse returns pitch ∈ [−π/2, π/2]; at
   pitch = ±π/2 only roll ∓ yaw is defined and the inverse returns **roll = 0**.
-* **Cylindrical** ``(r, α, d)`` returns r ≥ 0 and α ∈ (−π, π]; on the axis (r = 0) α = 0.
+* **Cylindrical** ``(r, α, d)`` returns r ≥ 0 and α ∈ (−π, π]; exactly on the axis (r = 0)
+  α = 0 (whatever the signs of the zeros).
 * **Spherical** ``(r, α, β)`` returns r ≥ 0, α ∈ (−π, π], β ∈ [0, π]; at the origin
-  α = β = 0, on the z axis α = 0.
+  α = β = 0, exactly on the z axis α = 0.
 """
 
 from __future__ import annotations
@@ -88,7 +89,8 @@ def cylindrical_to_position(r: float, alpha: float, d: float) -> FloatArray:
 def position_to_cylindrical(p: FloatArray) -> tuple[float, float, float]:
     """``(r, α, d)`` with r ≥ 0; α = 0 on the z axis."""
     r = math.hypot(p[0], p[1])
-    alpha = math.atan2(p[1], p[0]) if r > SINGULAR_EPS else 0.0
+    # exactly on the axis only (atan2 of ±0 would give 0 or π): a tiny r keeps its angle
+    alpha = math.atan2(p[1], p[0]) if r > 0.0 else 0.0
     return r, alpha, float(p[2])
 
 
@@ -101,8 +103,8 @@ def spherical_to_position(r: float, alpha: float, beta: float) -> FloatArray:
 def position_to_spherical(p: FloatArray) -> tuple[float, float, float]:
     """``(r, α, β)`` with β ∈ [0, π]; α = 0 on the z axis, α = β = 0 at the origin."""
     r = float(np.linalg.norm(p))
-    if r <= SINGULAR_EPS:
+    if r == 0.0:
         return 0.0, 0.0, 0.0
     rho = math.hypot(p[0], p[1])
-    alpha = math.atan2(p[1], p[0]) if rho > SINGULAR_EPS else 0.0
+    alpha = math.atan2(p[1], p[0]) if rho > 0.0 else 0.0
     return r, alpha, math.atan2(rho, p[2])

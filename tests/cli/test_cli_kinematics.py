@@ -81,3 +81,55 @@ def test_urdf_to_stdout_and_file(run_cli: Run, tmp_path: Path) -> None:
 def test_version_and_help(run_cli: Run) -> None:
     assert run_cli("--version").stdout.strip() == f"robolang {robolang.__version__}"
     assert "fk" in run_cli("--help").stdout
+
+
+def test_ik_json_round_trip(run_cli: Run) -> None:
+    puma = robolang.robot("puma560")
+    q = np.radians([10, -40, 170, 20, 50, 30])
+    t = puma.fk(q)
+    t[:3, 3] *= 1000
+    doc = json.loads(run_cli("ik", "puma560", "--matrix", *[repr(float(v)) for v in t.ravel()],
+                             "--config", "LEFTY,ABOVE,NOFLIP", "--json").stdout)
+    assert doc["status"] == "ok" and doc["angle_unit"] == "deg" and doc["length_unit"] == "mm"
+    (sol,) = doc["solutions"]
+    assert sol["config"] == {"arm": "LEFTY", "elbow": "ABOVE", "wrist": "NOFLIP"}
+    assert sol["within_limits"] and sol["chosen"]
+    assert np.allclose(sol["q"], [10, -40, 170, 20, 50, 30], atol=1e-6)
+
+
+def test_ik_all_lists_eight(run_cli: Run) -> None:
+    doc = json.loads(run_cli("ik", "puma560", "--pose", "625.9", "149.09", "-42.8", "0", "180",
+                             "0", "--all", "--json").stdout)
+    assert len(doc["solutions"]) == 8
+    assert sum(s["chosen"] for s in doc["solutions"]) == 1
+    assert sum(s["within_limits"] for s in doc["solutions"]) == 2
+
+
+def test_ik_no_solution_exit_3(run_cli: Run) -> None:
+    proc = run_cli("ik", "puma560", "--pose", "1500", "0", "0", "0", "0", "0", "--json", expect=3)
+    doc = json.loads(proc.stdout)
+    assert doc["status"] == "unreachable" and doc["solutions"] == []
+    assert "reach is 865 mm" in doc["message"]
+
+
+def test_ik_near_picks_the_current_branch(run_cli: Run) -> None:
+    out = run_cli("ik", "puma560", "--pose", "625.9", "149.09", "-42.8", "0", "180", "0",
+                  "--near", "-150", "-130", "5", "0", "-50", "-150", "--json").stdout
+    (sol,) = json.loads(out)["solutions"]
+    assert sol["config"] == {"arm": "RIGHTY", "elbow": "ABOVE", "wrist": "FLIP"}
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (("ik", "puma560"), "one of the arguments --matrix --pose --euler is required"),
+    (("ik", "puma560", "--pose", "1", "2", "3", "4", "5", "x"), "--pose value 6: 'x' is not a number"),
+    (("ik", "puma560", "--pose", "0", "0", "0", "0", "0", "0", "--config", "UPSIDE"),
+     "--config: unknown configuration word 'UPSIDE'"),
+    (("ik", "rs1", "--pose", "0", "0", "0", "0", "0", "0", "--config", "ABOVE"),
+     "rs1 has no ELBOW (ABOVE/BELOW) indicator"),
+    (("ik", "puma560", "--matrix", *["1"] * 16), "--matrix: the rotation is not orthonormal"),
+    (("ik", "puma560", "--pose", "0", "0", "0", "0", "0", "0", "--near", "1", "2"),
+     "puma560 has 6 joints (RRRRRR), got 2 values"),
+])
+def test_ik_bad_arguments(run_cli: Run, args: tuple[str, ...], message: str) -> None:
+    proc = run_cli(*args, expect=2)
+    assert proc.stderr.count("\n") == 1 and message in proc.stderr, proc.stderr

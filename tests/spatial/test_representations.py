@@ -110,3 +110,8 @@ def test_nsa_round_trip_and_pos_orient_split(a: float, b: float, c: float,
     # the seed: 0T6 = T_pos · T_orient
     t_orient = homogeneous(euler_zyz_to_rot(a, b, c))
     assert np.allclose(translation(x, y, z) @ t_orient, t)
+
+
+def test_signed_zeros_on_the_axis_give_alpha_zero() -> None:
+    assert position_to_cylindrical(np.array([-0.0, 0.0, 1.0]))[1] == 0.0
+    assert position_to_spherical(np.array([-0.0, -0.0, 1.0])) == (1.0, 0.0, 0.0)

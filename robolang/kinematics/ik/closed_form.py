@@ -1,0 +1,316 @@
+"""Closed-form inverse kinematics of the shipped arms, vectorised over poses with numpy.
+
+Every solver takes flange poses in DH frame 0, ``Tf`` of shape (N, 4, 4), and returns a
+:class:`Candidates`: joint values (N, S, n) of every solution branch (principal angles), a
+mask (N, S) of the branches that exist geometrically, and the indicators of each branch.
+Joint limits and 2π wrapping are applied afterwards (:mod:`robolang.kinematics.ik.solve`).
+
+Derivations (in the seed's notation) are in docs/pages/inverse-kinematics.md. For a spherical
+wrist whose rows have α = (−90°, 90°, 0), ``³R₆ = R_z,θ4 · R_y,θ5 · R_z,θ6``: joints 4–6 are
+the Euler ZYZ angles of ``³R₆ = ⁰R₃ᵀ · ⁰R₆`` and come in two branches, NOFLIP (θ5 ≥ 0) and
+FLIP (θ5 → −θ5, θ4 and θ6 turned by π). At θ5 = 0 only θ4 + θ6 is defined; the solvers
+return θ4 = 0 there and the solve step moves θ4 to the current value (a singular pose).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from robolang.kinematics.dh import DHRow, fk_batch
+from robolang.kinematics.ik.types import Arm, ArmConfig, Elbow, Wrist
+from robolang.spatial.types import FloatArray
+
+DEG = math.pi / 180
+#: Tolerance on the geometric existence tests (cos of the elbow angle, squared radii).
+REACH_EPS = 1e-10
+#: Below this |sin θ5| the wrist is singular.
+WRIST_EPS = 1e-9
+
+
+class StructureError(ValueError):
+    """The robot's DH table does not have the structure a closed-form solver assumes."""
+
+
+@dataclass(frozen=True)
+class Candidates:
+    """All solution branches for N poses: ``q`` (N, S, n), ``exists`` (N, S)."""
+
+    q: FloatArray
+    exists: np.ndarray
+    configs: tuple[ArmConfig, ...]
+
+
+def _wrap_pi(x: FloatArray) -> FloatArray:
+    return np.asarray((x + np.pi) % (2 * np.pi) - np.pi, dtype=np.float64)
+
+
+def _require(cond: bool, what: str) -> None:
+    if not cond:
+        raise StructureError(what)
+
+
+def _close(x: float, y: float) -> bool:
+    return abs(x - y) < 1e-9
+
+
+def spherical_wrist_rows(rows: tuple[DHRow, ...]) -> bool:
+    """True if rows 4–6 form the spherical wrist the ZYZ solution assumes.
+
+    (d4 may be non-zero: it places the wrist centre o4 = o5 along z3, the PUMA's forearm.)
+    """
+    r4, r5, r6 = rows[3], rows[4], rows[5]
+    return (
+        all(r.is_revolute and _close(r.offset, 0) and _close(r.a, 0) for r in (r4, r5, r6))
+        and _close(r4.alpha, -90 * DEG) and _close(r5.alpha, 90 * DEG) and _close(r6.alpha, 0)
+        and _close(r5.d, 0)
+    )
+
+
+def wrist_zyz(r36: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Both wrist branches of ``³R₆`` (…, 3, 3): arrays (…, 2, 3) of (θ4, θ5, θ6)."""
+    v02, v12, v22 = r36[..., 0, 2], r36[..., 1, 2], r36[..., 2, 2]
+    s5 = np.hypot(v02, v12)
+    t5 = np.arctan2(s5, v22)
+    regular = s5 > WRIST_EPS
+    t4 = np.where(regular, np.arctan2(v12, v02), 0.0)
+    # singular: θ5 = 0 gives R_z(θ4 + θ6); θ5 = π gives R_z(θ4 − θ6)·diag(−1, 1, −1)
+    t6_singular = np.where(v22 > 0, np.arctan2(r36[..., 1, 0], r36[..., 0, 0]),
+                           np.arctan2(r36[..., 1, 0], r36[..., 1, 1]))
+    t6 = np.where(regular, np.arctan2(r36[..., 2, 1], -r36[..., 2, 0]), t6_singular)
+    noflip = np.stack([t4, t5, t6], axis=-1)
+    flip = np.stack([_wrap_pi(t4 + np.pi), -t5, _wrap_pi(t6 + np.pi)], axis=-1)
+    # at θ5 = 0 both branches are the same pose; keep them distinct in θ4/θ6 only
+    return noflip, flip
+
+
+# ------------------------------------------------------------------------------ PUMA
+
+
+@dataclass(frozen=True)
+class PumaGeometry:
+    """The lengths the PUMA solution uses (m): shoulder offset d2, upper arm a2, forearm."""
+
+    d1: float
+    d2: float
+    a2: float
+    a3: float
+    d4: float
+    d6: float
+
+    @property
+    def forearm(self) -> float:
+        """L = √(a3² + d4²), elbow to wrist centre."""
+        return math.hypot(self.a3, self.d4)
+
+    @property
+    def gamma(self) -> float:
+        """γ = atan2(d4, a3): θ3 = φ + γ, φ the elbow angle of the planar 2-link problem."""
+        return math.atan2(self.d4, self.a3)
+
+    @staticmethod
+    def of(rows: tuple[DHRow, ...]) -> PumaGeometry:
+        """Check the table has the PUMA's structure and read its lengths."""
+        _require(len(rows) == 6 and all(r.is_revolute for r in rows), "6 revolute joints")
+        _require(all(_close(r.offset, 0) for r in rows), "zero joint offsets")
+        alphas = (-90, 0, 90, -90, 90, 0)
+        _require(all(_close(r.alpha, a * DEG) for r, a in zip(rows, alphas, strict=True)),
+                 "α = (−90, 0, 90, −90, 90, 0)°")
+        _require(_close(rows[0].a, 0) and _close(rows[2].d, 0), "a1 = 0 and d3 = 0")
+        _require(spherical_wrist_rows(rows), "a spherical wrist")
+        return PumaGeometry(rows[0].d, rows[1].d, rows[1].a, rows[2].a, rows[3].d, rows[5].d)
+
+
+PUMA_CONFIGS = tuple(
+    ArmConfig(arm, elbow, wrist)
+    for arm in (Arm.RIGHTY, Arm.LEFTY)
+    for elbow in (Elbow.ABOVE, Elbow.BELOW)
+    for wrist in (Wrist.NOFLIP, Wrist.FLIP)
+)
+
+
+def puma_batch(g: PumaGeometry, tf: FloatArray) -> Candidates:
+    """All 8 PUMA branches (RIGHTY/LEFTY × ABOVE/BELOW × NOFLIP/FLIP) for poses (N, 4, 4)."""
+    n = tf.shape[0]
+    rot = tf[:, :3, :3]
+    pw = tf[:, :3, 3] - g.d6 * tf[:, :3, 2]  # wrist centre
+    px, py, pz = pw[:, 0], pw[:, 1], pw[:, 2] - g.d1
+    rho2 = px * px + py * py - g.d2 * g.d2
+    rmag = np.sqrt(np.maximum(rho2, 0.0))
+    big_l = g.forearm
+    arm = np.array([1.0, -1.0])  # RIGHTY, LEFTY
+    elbow = np.array([1.0, -1.0])  # ABOVE, BELOW
+    r = -arm[None, :] * rmag[:, None]  # (N, 2)
+    t1 = np.arctan2(py, px)[:, None] - np.arctan2(g.d2, r)
+    w = -pz
+    cos_phi = (rmag**2 + w**2 - g.a2**2 - big_l**2) / (2 * g.a2 * big_l)
+    exists = (rho2 >= -REACH_EPS) & (np.abs(cos_phi) <= 1 + REACH_EPS)
+    phi_mag = np.arccos(np.clip(cos_phi, -1.0, 1.0))
+    phi = -(elbow[None, None, :] * arm[None, :, None]) * phi_mag[:, None, None]  # (N, 2, 2)
+    rr = r[:, :, None]
+    t3 = phi + g.gamma
+    t2 = np.arctan2(w[:, None, None], rr) - np.arctan2(big_l * np.sin(phi),
+                                                       g.a2 + big_l * np.cos(phi))
+    t23 = t2 + t3
+    t1b = np.broadcast_to(t1[:, :, None], t2.shape)
+    # ⁰R₃ = R_z(θ1) · R_y(θ23) for this table, so ³R₆ = R_y(−θ23) · R_z(−θ1) · ⁰R₆
+    c1, s1 = np.cos(t1b)[..., None], np.sin(t1b)[..., None]
+    c23, s23 = np.cos(t23)[..., None], np.sin(t23)[..., None]
+    r0, r1, r2 = (rot[:, None, None, i, :] for i in range(3))
+    u0 = c1 * r0 + s1 * r1
+    u1 = -s1 * r0 + c1 * r1
+    v0 = c23 * u0 - s23 * r2
+    v2 = s23 * u0 + c23 * r2
+    r36 = np.stack([v0, np.broadcast_to(u1, v0.shape), v2], axis=-2)  # (N, 2, 2, 3, 3)
+    noflip, flip = wrist_zyz(r36)
+    q = np.empty((n, 2, 2, 2, 6))
+    for k, wrist in enumerate((noflip, flip)):
+        q[:, :, :, k, 0] = t1b
+        q[:, :, :, k, 1] = t2
+        q[:, :, :, k, 2] = t3
+        q[:, :, :, k, 3:] = wrist
+    q[..., :3] = _wrap_pi(q[..., :3])
+    return Candidates(q.reshape(n, 8, 6), np.repeat(exists[:, None], 8, axis=1), PUMA_CONFIGS)
+
+
+def puma_config_of(g: PumaGeometry, q: FloatArray) -> ArmConfig:
+    """The indicators of a PUMA joint vector (see :mod:`robolang.kinematics.ik.types`)."""
+    t2, t3, t5 = float(q[1]), float(q[2]), float(q[4])
+    r = g.a2 * math.cos(t2) + g.a3 * math.cos(t2 + t3) + g.d4 * math.sin(t2 + t3)
+    arm = Arm.RIGHTY if r < 0 else Arm.LEFTY
+    sign_arm = 1.0 if arm is Arm.RIGHTY else -1.0
+    above = sign_arm * (g.d4 * math.cos(t3) - g.a3 * math.sin(t3)) > 0
+    return ArmConfig(arm, Elbow.ABOVE if above else Elbow.BELOW,
+                     Wrist.NOFLIP if math.sin(t5) >= 0 else Wrist.FLIP)
+
+
+# ------------------------------------------------------------------------------ Stanford
+
+
+STANFORD_CONFIGS = tuple(
+    ArmConfig(arm, None, wrist) for arm in (Arm.RIGHTY, Arm.LEFTY)
+    for wrist in (Wrist.NOFLIP, Wrist.FLIP)
+)
+
+
+def _check_stanford(rows: tuple[DHRow, ...]) -> None:
+    _require(len(rows) == 6 and rows[2].joint_type.value == "prismatic"
+             and rows[0].is_revolute and rows[1].is_revolute, "joints R R P + wrist")
+    _require(_close(rows[0].alpha, -90 * DEG) and _close(rows[1].alpha, 90 * DEG)
+             and _close(rows[2].alpha, 0), "α = (−90, 90, 0, …)°")
+    _require(all(_close(r.a, 0) for r in rows[:3]), "a1 = a2 = a3 = 0")
+    _require(_close(rows[0].offset, 0) and _close(rows[1].offset, 0), "zero offsets")
+    _require(_close(rows[2].offset, 0), "d3 = q3")
+    _require(spherical_wrist_rows(rows) and _close(rows[3].d, 0), "a spherical wrist, d4 = 0")
+
+
+def stanford_batch(rows: tuple[DHRow, ...], tf: FloatArray) -> Candidates:
+    """All 4 Stanford-arm branches (RIGHTY/LEFTY × NOFLIP/FLIP); d3 > 0 always."""
+    _check_stanford(rows)
+    n = tf.shape[0]
+    d1, d2, d6 = rows[0].d, rows[1].d, rows[5].d
+    pw = tf[:, :3, 3] - d6 * tf[:, :3, 2]
+    px, py, pz = pw[:, 0], pw[:, 1], pw[:, 2] - d1
+    rho2 = px * px + py * py - d2 * d2
+    rmag = np.sqrt(np.maximum(rho2, 0.0))
+    arm = np.array([1.0, -1.0])
+    r = -arm[None, :] * rmag[:, None]  # r = d3·s2; RIGHTY: r < 0, as for the PUMA
+    t1 = np.arctan2(py, px)[:, None] - np.arctan2(d2, r)
+    t2 = np.arctan2(r, pz[:, None])
+    d3 = np.broadcast_to(np.hypot(rmag, pz)[:, None], t1.shape)
+    q3 = np.stack([t1, t2, d3], axis=-1)  # (N, 2, 3)
+    r03 = fk_batch(rows[:3], q3.reshape(-1, 3))[:, :3, :3].reshape(n, 2, 3, 3)
+    r36 = np.swapaxes(r03, -1, -2) @ tf[:, None, :3, :3]
+    noflip, flip = wrist_zyz(r36)
+    q = np.empty((n, 2, 2, 6))
+    for k, wrist in enumerate((noflip, flip)):
+        q[:, :, k, :3] = q3
+        q[:, :, k, 3:] = wrist
+    q[..., :2] = _wrap_pi(q[..., :2])
+    exists = np.repeat((rho2 >= -REACH_EPS)[:, None], 4, axis=1)
+    return Candidates(q.reshape(n, 4, 6), exists, STANFORD_CONFIGS)
+
+
+def stanford_config_of(rows: tuple[DHRow, ...], q: FloatArray) -> ArmConfig:
+    """RIGHTY when r = d3·sin θ2 < 0 (a positive θ2 then raises the wrist); wrist by θ5."""
+    r = float(q[2]) * math.sin(float(q[1]))
+    return ArmConfig(Arm.RIGHTY if r < 0 else Arm.LEFTY, None,
+                     Wrist.NOFLIP if math.sin(float(q[4])) >= 0 else Wrist.FLIP)
+
+
+# ------------------------------------------------------------------------------ Cartesian
+
+
+CARTESIAN_CONFIGS = (ArmConfig(None, None, Wrist.NOFLIP), ArmConfig(None, None, Wrist.FLIP))
+
+
+def cartesian_batch(rows: tuple[DHRow, ...], tf: FloatArray) -> Candidates:
+    """Three prismatic axes (a linear system) + spherical wrist: 2 branches."""
+    _require(len(rows) == 6 and all(r.joint_type.value == "prismatic" for r in rows[:3]),
+             "joints P P P + wrist")
+    _require(spherical_wrist_rows(rows) and _close(rows[3].d, 0), "a spherical wrist, d4 = 0")
+    n = tf.shape[0]
+    zero = fk_batch(rows[:3], np.zeros((1, 3)), all_frames=True)[0]
+    # o3(q) = o3(0) + q1·z0 + q2·z1 + q3·z2, with constant axes (prismatic joints)
+    axes = np.column_stack([zero[0][:3, 2], zero[1][:3, 2], zero[2][:3, 2]])
+    pw = tf[:, :3, 3] - rows[5].d * tf[:, :3, 2]
+    lin = np.linalg.solve(axes, (pw - zero[3][:3, 3]).T).T  # (N, 3)
+    r36 = zero[3][:3, :3].T @ tf[:, :3, :3]
+    noflip, flip = wrist_zyz(r36)
+    q = np.empty((n, 2, 6))
+    q[:, :, :3] = lin[:, None, :]
+    q[:, 0, 3:] = noflip
+    q[:, 1, 3:] = flip
+    return Candidates(q, np.ones((n, 2), dtype=bool), CARTESIAN_CONFIGS)
+
+
+def wrist_config_of(q: FloatArray) -> ArmConfig:
+    """Only the wrist indicator (Cartesian arm)."""
+    return ArmConfig(None, None, Wrist.NOFLIP if math.sin(float(q[4])) >= 0 else Wrist.FLIP)
+
+
+# ------------------------------------------------------------------------------ cylindrical
+
+
+def cylindrical_batch(rows: tuple[DHRow, ...], tf: FloatArray) -> Candidates:
+    """R P P: waist angle, lift, reach from the position alone (1 branch)."""
+    _require(len(rows) == 3 and rows[0].is_revolute and not rows[1].is_revolute
+             and not rows[2].is_revolute, "joints R P P")
+    _require(_close(rows[0].alpha, 0) and _close(rows[1].alpha, -90 * DEG)
+             and _close(rows[2].alpha, 0) and all(_close(r.a, 0) for r in rows)
+             and _close(rows[1].theta, 0) and _close(rows[2].theta, 0)
+             and _close(rows[0].offset, 0), "the cylindrical table (α = 0, −90°, 0)")
+    p = tf[:, :3, 3]
+    # o3 = (−s1·q3, c1·q3, d1 + q2 + offset2), q3 = reach + offset3 (see robots.md)
+    t1 = np.arctan2(-p[:, 0], p[:, 1])
+    q = np.stack([t1, p[:, 2] - rows[0].d - rows[1].offset,
+                  np.hypot(p[:, 0], p[:, 1]) - rows[2].offset], axis=-1)
+    return Candidates(q[:, None, :], np.ones((q.shape[0], 1), dtype=bool), (ArmConfig(),))
+
+
+# ------------------------------------------------------------------------------ planar
+
+
+PLANAR_CONFIGS = (ArmConfig(None, Elbow.ABOVE, None), ArmConfig(None, Elbow.BELOW, None))
+
+
+def planar2_batch(rows: tuple[DHRow, ...], tf: FloatArray) -> Candidates:
+    """Two-link planar arm: both elbow branches (θ2 < 0 is ABOVE, θ2 > 0 BELOW)."""
+    _require(len(rows) == 2 and all(r.is_revolute and _close(r.alpha, 0) and _close(r.d, 0)
+                                    and _close(r.offset, 0) for r in rows), "joints R R, α = 0")
+    l1, l2 = rows[0].a, rows[1].a
+    x, y = tf[:, 0, 3], tf[:, 1, 3]
+    c2 = (x * x + y * y - l1 * l1 - l2 * l2) / (2 * l1 * l2)
+    exists = np.abs(c2) <= 1 + REACH_EPS
+    t2_mag = np.arccos(np.clip(c2, -1.0, 1.0))
+    t2 = np.stack([-t2_mag, t2_mag], axis=1)  # ABOVE, BELOW
+    t1 = np.arctan2(y, x)[:, None] - np.arctan2(l2 * np.sin(t2), l1 + l2 * np.cos(t2))
+    q = np.stack([_wrap_pi(t1), t2], axis=-1)
+    return Candidates(q, np.repeat(exists[:, None], 2, axis=1), PLANAR_CONFIGS)
+
+
+def planar2_config_of(q: FloatArray) -> ArmConfig:
+    """ABOVE when sin θ2 < 0 (the elbow on the +y side of a target on +x), else BELOW."""
+    return ArmConfig(None, Elbow.ABOVE if math.sin(float(q[1])) < 0 else Elbow.BELOW, None)

@@ -1,0 +1,425 @@
+"""Inverse-kinematics policy: candidates → 2π wrapping → joint limits → selection → reasons.
+
+Selection policy (no indicators given): among the solutions within the joint limits, the
+one nearest to the current configuration ``near``, each revolute joint taken as the
+2π-equivalent angle within its range nearest to ``near`` (so a program never flips the wrist
+or unwinds joint 6 by surprise). With indicators, only matching solutions are considered.
+Without ``near`` the robot's ``ready`` posture stands in for the current configuration.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from robolang.kinematics.ik import closed_form as cf
+from robolang.kinematics.ik.numeric import MAX_ITERATIONS, RESTARTS, solve_numeric
+from robolang.kinematics.ik.puma_fast import puma_single
+from robolang.kinematics.ik.types import ArmConfig, IKResult, IKSolution, IKStatus
+from robolang.spatial.homogeneous import rigid_inverse
+from robolang.spatial.types import FloatArray
+from robolang.spatial.validate import require_rigid_transform
+
+if TYPE_CHECKING:
+    from robolang.kinematics.robot import Robot
+
+TWO_PI = 2 * math.pi
+LIMIT_EPS = 1e-9
+SINGULAR_EPS = 1e-6
+#: A closed-form solution of a robot with fewer than 6 joints must reproduce the pose to this.
+POSE_TOL = 1e-9
+
+
+# ------------------------------------------------------------------------------ helpers
+
+
+def to_frame0_flange(robot: Robot, t: FloatArray) -> FloatArray:
+    """World ← tool poses (…, 4, 4) to frame 0 ← flange, the solvers' input."""
+    out = t
+    if robot.base_matrix != _identity_of(robot):
+        out = rigid_inverse(robot.base) @ out
+    if robot.tool_matrix != _identity_of(robot):
+        out = out @ rigid_inverse(robot.tool)
+    return out
+
+
+def _identity_of(robot: Robot) -> object:
+    from robolang.kinematics.robot import _IDENTITY
+
+    return _IDENTITY
+
+
+def wrap_into_limits(q: FloatArray, robot: Robot, ref: FloatArray) -> tuple[FloatArray, np.ndarray]:
+    """Each revolute joint → its 2π-equivalent within range nearest to ``ref``.
+
+    ``q`` (…, n), ``ref`` broadcastable to it. Returns the wrapped values and a mask (…) of
+    the rows whose every joint is within its range.
+    """
+    lower, upper, rev = robot.lower, robot.upper, robot.revolute
+    k_min = np.ceil((lower - LIMIT_EPS - q) / TWO_PI)
+    k_max = np.floor((upper + LIMIT_EPS - q) / TWO_PI)
+    k = np.clip(np.round((ref - q) / TWO_PI), k_min, k_max)
+    wrapped = np.where(rev, q + TWO_PI * k, q)
+    inside = np.where(rev, k_min <= k_max,
+                      (q >= lower - LIMIT_EPS) & (q <= upper + LIMIT_EPS))
+    return wrapped, np.all(inside, axis=-1)
+
+
+def _wrap_one(x: float, lo: float, hi: float, ref: float) -> float | None:
+    k_min = math.ceil((lo - LIMIT_EPS - x) / TWO_PI)
+    k_max = math.floor((hi + LIMIT_EPS - x) / TWO_PI)
+    if k_min > k_max:
+        return None
+    k = min(max(round((ref - x) / TWO_PI), k_min), k_max)
+    return x + TWO_PI * k
+
+
+def _joint_table(robot: Robot) -> list[tuple[float, float, tuple[float, ...] | None]]:
+    """Per joint: (lower, upper, the 2π shifts that can land a principal angle in range).
+
+    ``None`` for a prismatic joint. Precomputed so that the single-pose path wraps with a
+    few float comparisons per joint (the shifts are those k·2π, k ∈ {−2 … 2}, for which
+    (−π, π] + k·2π meets the range).
+    """
+    cached = robot._cache.get("joint_table")
+    if cached is None:
+        cached = []
+        for j in robot.joints:
+            if j.joint_type.value == "revolute":
+                shifts = tuple(k * TWO_PI for k in (0, -1, 1, -2, 2)
+                               if k * TWO_PI - math.pi <= j.upper + LIMIT_EPS
+                               and k * TWO_PI + math.pi >= j.lower - LIMIT_EPS)
+                cached.append((j.lower - LIMIT_EPS, j.upper + LIMIT_EPS, shifts))
+            else:
+                cached.append((j.lower - LIMIT_EPS, j.upper + LIMIT_EPS, None))
+        robot._cache["joint_table"] = cached
+    return cached
+
+
+def _wrap_fast(q: tuple[float, ...] | list[float], table: list[tuple[float, float,
+               tuple[float, ...] | None]], ref: list[float]) -> tuple[list[float], bool, float]:
+    """Wrap principal angles into range nearest ``ref``: (values, all inside, distance²)."""
+    out = []
+    inside = True
+    dist = 0.0
+    for x, (lo, hi, shifts), r in zip(q, table, ref, strict=True):
+        if shifts is None:
+            if not lo <= x <= hi:
+                inside = False
+        else:
+            best = None
+            best_d = 0.0
+            for s in shifts:
+                v = x + s
+                if lo <= v <= hi:
+                    d = abs(v - r)
+                    if best is None or d < best_d:
+                        best, best_d = v, d
+            if best is None:
+                inside = False
+            else:
+                x = best
+        out.append(x)
+        dist += (x - r) * (x - r)
+    return out, inside, dist
+
+
+def _fast_rigid(t: FloatArray) -> bool:
+    """A cheap (pure-float) test that ``t`` is a rigid transform to 1e-6."""
+    m = t.tolist() if isinstance(t, np.ndarray) and t.shape == (4, 4) else None
+    if m is None or m[3] != [0.0, 0.0, 0.0, 1.0]:
+        return False
+    c = [[m[0][j], m[1][j], m[2][j]] for j in range(3)]
+    for i in range(3):
+        for j in range(i, 3):
+            dot = c[i][0] * c[j][0] + c[i][1] * c[j][1] + c[i][2] * c[j][2]
+            if abs(dot - (1.0 if i == j else 0.0)) > 1e-6:
+                return False
+    cross_z = c[0][0] * c[1][1] - c[0][1] * c[1][0]
+    return abs(cross_z - c[2][2]) < 1e-6 and all(math.isfinite(v) for v in m[0] + m[1] + m[2])
+
+
+# ------------------------------------------------------------------------------ candidates
+
+
+def _solver(robot: Robot) -> str:
+    """The closed-form solver that applies, or ``numeric``."""
+    cached = robot._cache.get("ik_solver")
+    if cached is None:
+        cached = robot.ik_solver
+        try:
+            if cached == "puma560":
+                robot._cache["puma"] = cf.PumaGeometry.of(robot.rows)
+            elif cached == "stanford":
+                cf.stanford_batch(robot.rows, np.eye(4)[None])
+            elif cached == "cartesian":
+                cf.cartesian_batch(robot.rows, np.eye(4)[None])
+            elif cached == "cylindrical":
+                cf.cylindrical_batch(robot.rows, np.eye(4)[None])
+            elif cached == "planar2":
+                cf.planar2_batch(robot.rows, np.eye(4)[None])
+            else:
+                cached = "numeric"
+        except cf.StructureError:
+            cached = "numeric"  # the table does not fit the closed form: solve numerically
+        robot._cache["ik_solver"] = cached
+    return str(cached)
+
+
+def candidates_batch(robot: Robot, tf: FloatArray) -> cf.Candidates:
+    """All closed-form branches for flange poses (N, 4, 4) in frame 0."""
+    solver = _solver(robot)
+    if solver == "puma560":
+        return cf.puma_batch(robot._cache["puma"], tf)
+    if solver == "stanford":
+        return cf.stanford_batch(robot.rows, tf)
+    if solver == "cartesian":
+        return cf.cartesian_batch(robot.rows, tf)
+    if solver == "cylindrical":
+        return cf.cylindrical_batch(robot.rows, tf)
+    if solver == "planar2":
+        return cf.planar2_batch(robot.rows, tf)
+    raise ValueError(f"{robot.name} has no closed-form IK; use Robot.ik (numeric)")
+
+
+def config_of(robot: Robot, q: FloatArray) -> ArmConfig:
+    """The configuration indicators of joint vector ``q``."""
+    solver = _solver(robot)
+    if solver == "puma560":
+        return cf.puma_config_of(robot._cache["puma"], q)
+    if solver == "stanford":
+        return cf.stanford_config_of(robot.rows, q)
+    if solver == "cartesian":
+        return cf.wrist_config_of(q)
+    if solver == "planar2":
+        return cf.planar2_config_of(q)
+    return ArmConfig()
+
+
+def _single_candidates(robot: Robot, tf: FloatArray) -> tuple[list[tuple[float, ...]], bool,
+                                                              tuple[ArmConfig, ...]]:
+    if _solver(robot) == "puma560":
+        qs, exists = puma_single(robot._cache["puma"], tf)
+        return qs, exists, cf.PUMA_CONFIGS
+    c = candidates_batch(robot, tf[None])
+    return [tuple(q) for q in c.q[0].tolist()], bool(c.exists[0].any()), c.configs
+
+
+# ------------------------------------------------------------------------------ messages
+
+
+def _fmt_joint(robot: Robot, index: int, value: float) -> str:
+    j = robot.joints[index]
+    return f"{value * j.display_scale:.1f}{'°' if j.unit == 'deg' else ' mm'}"
+
+
+def _fmt_range(robot: Robot, index: int) -> str:
+    j = robot.joints[index]
+    unit = "°" if j.unit == "deg" else " mm"
+    return f"{j.lower * j.display_scale:g}…{j.upper * j.display_scale:g}{unit}"
+
+
+def _unreachable_message(robot: Robot, tf: FloatArray) -> str:
+    solver = _solver(robot)
+    if solver == "puma560":
+        g: cf.PumaGeometry = robot._cache["puma"]
+        pw = tf[:3, 3] - g.d6 * tf[:3, 2]
+        rho2 = pw[0] ** 2 + pw[1] ** 2 - g.d2**2
+        if rho2 < 0:
+            return (f"the wrist centre is {math.hypot(pw[0], pw[1]) * 1e3:.1f} mm from the z0 axis, "
+                    f"inside the shoulder offset d2 = {g.d2 * 1e3:.2f} mm")
+        dist = math.sqrt(rho2 + (pw[2] - g.d1) ** 2)
+        far, near = g.a2 + g.forearm, abs(g.a2 - g.forearm)
+        if dist > far:
+            return (f"target is {dist * 1e3:.0f} mm from the shoulder, reach is {far * 1e3:.0f} mm "
+                    "(distances of the wrist centre)")
+        return (f"target is {dist * 1e3:.1f} mm from the shoulder, closer than the minimum "
+                f"{near * 1e3:.1f} mm (distances of the wrist centre)")
+    if solver == "stanford":
+        d2 = robot.rows[1].d
+        pw = tf[:3, 3] - robot.rows[5].d * tf[:3, 2]
+        return (f"the wrist centre is {math.hypot(pw[0], pw[1]) * 1e3:.1f} mm from the z0 axis, "
+                f"inside the shoulder offset d2 = {d2 * 1e3:.1f} mm")
+    if solver == "planar2":
+        l1, l2 = robot.rows[0].a, robot.rows[1].a
+        dist = math.hypot(tf[0, 3], tf[1, 3])
+        if dist > l1 + l2:
+            return f"target is {dist * 1e3:.0f} mm from the shoulder, reach is {(l1 + l2) * 1e3:.0f} mm"
+        return (f"target is {dist * 1e3:.1f} mm from the shoulder, closer than the minimum "
+                f"{abs(l1 - l2) * 1e3:.1f} mm")
+    return "no solution exists for this pose"
+
+
+def _singularities(robot: Robot, q: FloatArray) -> list[str]:
+    solver = _solver(robot)
+    found = []
+    if solver in ("puma560", "stanford", "cartesian") and abs(math.sin(q[4])) < SINGULAR_EPS:
+        found.append("wrist (θ5 = 0: joints 4 and 6 aligned, only θ4 + θ6 is defined)")
+    if solver == "puma560":
+        g: cf.PumaGeometry = robot._cache["puma"]
+        r = g.a2 * math.cos(q[1]) + g.a3 * math.cos(q[1] + q[2]) + g.d4 * math.sin(q[1] + q[2])
+        if abs(r) < SINGULAR_EPS:
+            found.append("shoulder (the wrist centre on the cylinder of radius d2 about z0)")
+        if abs(math.sin(q[2] - g.gamma)) < SINGULAR_EPS:
+            found.append("elbow (the arm fully stretched or folded)")
+    if solver == "stanford" and abs(q[2] * math.sin(q[1])) < SINGULAR_EPS:
+        found.append("shoulder (the boom along z0)")
+    if solver == "planar2" and abs(math.sin(q[1])) < SINGULAR_EPS:
+        found.append("elbow (the arm fully stretched or folded)")
+    return found
+
+
+# ------------------------------------------------------------------------------ solving
+
+
+def _default_near(robot: Robot) -> FloatArray:
+    return robot.posture("ready") if "ready" in robot.postures else robot.posture("zero")
+
+
+def _check_config(robot: Robot, config: ArmConfig) -> None:
+    available = config_of(robot, _default_near(robot))
+    for word, have, name in ((config.arm, available.arm, "ARM (RIGHTY/LEFTY)"),
+                             (config.elbow, available.elbow, "ELBOW (ABOVE/BELOW)"),
+                             (config.wrist, available.wrist, "WRIST (NOFLIP/FLIP)")):
+        if word is not None and have is None:
+            raise ValueError(f"{robot.name} has no {name} indicator")
+
+
+def solve(robot: Robot, target: FloatArray, config: ArmConfig | None = None,
+          near: FloatArray | None = None, position_only: bool = False) -> IKResult:
+    """Inverse kinematics of one world ← tool pose; see the module docstring."""
+    t = np.asarray(target, dtype=np.float64)
+    if not _fast_rigid(t):
+        t = require_rigid_transform(t)  # raises with the reason (or passes a looser matrix)
+    ref = _default_near(robot) if near is None else np.asarray(near, dtype=np.float64)
+    if ref.shape != (robot.dof,):
+        raise ValueError(f"near must have {robot.dof} joint values, got shape {ref.shape}")
+    if config is not None:
+        _check_config(robot, config)
+    solver = _solver(robot)
+    if solver == "numeric" or (position_only and robot.dof >= 6):
+        return _solve_numeric(robot, t, ref, position_only)
+    tf = to_frame0_flange(robot, t)
+    raw, exists, configs = _single_candidates(robot, tf)
+    if not exists:
+        return IKResult(IKStatus.UNREACHABLE, None, None, _unreachable_message(robot, tf))
+    if robot.dof < 6:
+        # an arm with fewer joints reaches a pose only if it lies on its sub-manifold:
+        # keep the branches that reproduce it (the solvers use the position alone)
+        mismatch = [_pose_mismatch(robot, t, np.array(q), position_only) for q in raw]
+        keep = [k for k, m in enumerate(mismatch) if m is None]
+        if not keep:
+            return IKResult(IKStatus.UNREACHABLE, None, None, str(mismatch[0]))
+        raw = [raw[k] for k in keep]
+        configs = tuple(configs[k] for k in keep)
+    table = _joint_table(robot)
+    ref_list = ref.tolist()
+    sols: list[IKSolution] = []
+    wrapped_all: list[tuple[FloatArray, ArmConfig, bool, float]] = []
+    for q, cfg in zip(raw, configs, strict=True):
+        values, inside, dist = _wrap_fast(q, table, ref_list)
+        wq = np.array(values)
+        sols.append(IKSolution(wq, cfg, inside))
+        wrapped_all.append((wq, cfg, inside, dist))
+    wanted = [w for w in wrapped_all if config is None or config.matches(w[1])]
+    ok = [w for w in wanted if w[2]]
+    if not ok:
+        return IKResult(IKStatus.JOINT_LIMIT, None, None,
+                        _limit_message(robot, wanted, config, len(wrapped_all)), tuple(sols))
+    q_best, cfg_best, _, _ = min(ok, key=lambda w: w[3])
+    return _finish(robot, tf, q_best, cfg_best, ref, tuple(sols))
+
+
+def _pose_mismatch(robot: Robot, t: FloatArray, q: FloatArray, position_only: bool) -> str | None:
+    got = robot.fk(q)
+    perr = float(np.linalg.norm(got[:3, 3] - t[:3, 3]))
+    if perr > POSE_TOL:
+        return (f"the position cannot be reached: the closest point of this {robot.joint_types} "
+                f"arm is {perr * 1e3:.1f} mm away (it moves in a plane)")
+    rerr = float(np.max(np.abs(got[:3, :3] - t[:3, :3])))
+    if not position_only and rerr > POSE_TOL:
+        return (f"the orientation cannot be reached: a {robot.dof}-joint {robot.joint_types} arm "
+                "fixes the tool's orientation by its position (ask for the position only)")
+    return None
+
+
+def _limit_message(robot: Robot, wanted: list[tuple[FloatArray, ArmConfig, bool, float]],
+                   config: ArmConfig | None, total: int) -> str:
+    if not wanted:
+        return f"no solution has the configuration {config}"
+    def violations(w: tuple[FloatArray, ArmConfig, bool, float]) -> int:
+        return len(_joint_problems(robot, w[0]))
+
+    first = min(wanted, key=lambda w: (violations(w), w[3]))
+    problems = _joint_problems(robot, first[0])
+    which = f"{config} " if config is not None and str(config) != "(none)" else ""
+    others = len(wanted) - 1
+    tail = f"; {others} other matching solution{'s' if others != 1 else ''} also rejected" \
+        if others else ""
+    if len(wanted) < total:
+        tail += f" ({total - len(wanted)} solutions of other configurations not considered)"
+    label = str(first[1]) if str(first[1]) != "(none)" else "the solution"
+    return f"no {which}solution within the joint limits: {label}: " + "; ".join(problems) + tail
+
+
+def _joint_problems(robot: Robot, q: FloatArray) -> list[str]:
+    problems = []
+    for i, j in enumerate(robot.joints):
+        v = float(q[i])
+        if robot.revolute[i]:
+            if _wrap_one(v, j.lower, j.upper, 0.0) is None:
+                problems.append(f"joint {i + 1} would reach {_fmt_joint(robot, i, v)}, "
+                                f"range is {_fmt_range(robot, i)}")
+        elif not (j.lower - LIMIT_EPS <= v <= j.upper + LIMIT_EPS):
+            problems.append(f"joint {i + 1} would reach {_fmt_joint(robot, i, v)}, "
+                            f"range is {_fmt_range(robot, i)}")
+    return problems
+
+
+def _finish(robot: Robot, tf: FloatArray, q: FloatArray, cfg: ArmConfig, ref: FloatArray,
+            sols: tuple[IKSolution, ...]) -> IKResult:
+    q = q.copy()
+    found = _singularities(robot, q)
+    solver = _solver(robot)
+    if solver == "planar2" and np.hypot(tf[0, 3], tf[1, 3]) < SINGULAR_EPS:
+        q[0] = ref[0]  # any θ1: keep the current one
+        return IKResult(IKStatus.DEGENERATE, q, cfg,
+                        "the target is the shoulder itself (θ2 = 180°); every θ1 "
+                        "reaches it, the current θ1 is kept", sols)
+    if found and found[0].startswith("wrist") and abs(math.sin(q[4])) < cf.WRIST_EPS:
+        # only θ4 + θ6 (θ5 = 0) matters: keep θ4 where it is and give the rest to θ6
+        total = q[3] + q[5] if math.cos(q[4]) > 0 else q[5] - q[3]
+        q[3] = ref[3]
+        q6 = total - q[3] if math.cos(q[4]) > 0 else total + q[3]
+        j6 = robot.joints[5]
+        wrapped = _wrap_one(q6, j6.lower, j6.upper, float(ref[5]))
+        q[5] = q6 if wrapped is None else wrapped
+    if found:
+        return IKResult(IKStatus.SINGULAR, q, cfg, "at a singularity: " + "; ".join(found), sols)
+    return IKResult(IKStatus.OK, q, cfg, "", sols)
+
+
+def _solve_numeric(robot: Robot, t: FloatArray, ref: FloatArray, position_only: bool) -> IKResult:
+    target0 = t if robot.base_matrix == _identity_of(robot) else rigid_inverse(robot.base) @ t
+    res = solve_numeric(robot, target0, ref, position_only)
+    if not res.converged:
+        return IKResult(IKStatus.NOT_CONVERGED, None, None,
+                        f"the numeric solver did not converge: residual {res.residual:.2e} after "
+                        f"{MAX_ITERATIONS} iterations and {RESTARTS} restarts (tolerance 1e-10)",
+                        residual=res.residual, iterations=res.iterations)
+    cfg = config_of(robot, res.q)
+    sol = IKSolution(res.q, cfg, True)
+    return IKResult(IKStatus.OK, res.q, cfg, "", (sol,), res.residual, res.iterations)
+
+
+def solve_all_batch(robot: Robot, targets: FloatArray,
+                    near: FloatArray | None = None) -> tuple[FloatArray, np.ndarray]:
+    """Every closed-form solution of N poses: q (N, S, n) and valid (N, S) (exists, in limits)."""
+    ts = np.asarray(targets, dtype=np.float64)
+    tf = to_frame0_flange(robot, ts)
+    c = candidates_batch(robot, tf)
+    ref = _default_near(robot) if near is None else np.asarray(near, dtype=np.float64)
+    q, inside = wrap_into_limits(c.q, robot, ref)
+    return q, c.exists & inside
