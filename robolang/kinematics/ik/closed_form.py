@@ -311,6 +311,21 @@ def planar2_batch(rows: tuple[DHRow, ...], tf: FloatArray) -> Candidates:
     return Candidates(q, np.repeat(exists[:, None], 2, axis=1), PLANAR_CONFIGS)
 
 
+def planar2_full_pose(rows: tuple[DHRow, ...], tf: FloatArray) -> FloatArray:
+    """The one planar2 solution of a full pose: ψ = θ1 + θ2 from the orientation.
+
+    ``(x, y) = l1·(c1, s1) + l2·(cψ, sψ)`` gives θ1 directly, well conditioned even with the
+    arm stretched (where arccos of the elbow cosine loses half the digits) and at the
+    origin (where the position alone is degenerate). The caller checks the pose.
+    """
+    l1, l2 = rows[0].a, rows[1].a
+    psi = math.atan2(tf[1, 0], tf[0, 0])
+    t1 = math.atan2(tf[1, 3] - l2 * math.sin(psi), tf[0, 3] - l2 * math.cos(psi))
+    t2 = (psi - t1 + math.pi) % (2 * math.pi) - math.pi
+    del l1  # |(x, y) − l2·(cψ, sψ)| = l1 is what the pose check verifies
+    return np.array([t1, t2])
+
+
 def planar2_config_of(q: FloatArray) -> ArmConfig:
     """ABOVE when sin θ2 < 0 (the elbow on the +y side of a target on +x), else BELOW."""
     return ArmConfig(None, Elbow.ABOVE if math.sin(float(q[1])) < 0 else Elbow.BELOW, None)

@@ -302,7 +302,13 @@ def solve(robot: Robot, target: FloatArray, config: ArmConfig | None = None,
     if solver == "numeric" or (position_only and robot.dof >= 6):
         return _solve_numeric(robot, t, ref, position_only)
     tf = to_frame0_flange(robot, t)
-    raw, exists, configs = _single_candidates(robot, tf)
+    if solver == "planar2" and not position_only:
+        q_pose = cf.planar2_full_pose(robot.rows, tf)
+        raw: list[tuple[float, ...]] = [tuple(q_pose.tolist())]
+        configs: tuple[ArmConfig, ...] = (cf.planar2_config_of(q_pose),)
+        exists = True
+    else:
+        raw, exists, configs = _single_candidates(robot, tf)
     if not exists:
         return IKResult(IKStatus.UNREACHABLE, None, None, _unreachable_message(robot, tf))
     if robot.dof < 6:
@@ -329,7 +335,7 @@ def solve(robot: Robot, target: FloatArray, config: ArmConfig | None = None,
         return IKResult(IKStatus.JOINT_LIMIT, None, None,
                         _limit_message(robot, wanted, config, len(wrapped_all)), tuple(sols))
     q_best, cfg_best, _, _ = min(ok, key=lambda w: w[3])
-    return _finish(robot, tf, q_best, cfg_best, ref, tuple(sols))
+    return _finish(robot, tf, q_best, cfg_best, ref, tuple(sols), position_only)
 
 
 def _pose_mismatch(robot: Robot, t: FloatArray, q: FloatArray, position_only: bool) -> str | None:
@@ -379,11 +385,11 @@ def _joint_problems(robot: Robot, q: FloatArray) -> list[str]:
 
 
 def _finish(robot: Robot, tf: FloatArray, q: FloatArray, cfg: ArmConfig, ref: FloatArray,
-            sols: tuple[IKSolution, ...]) -> IKResult:
+            sols: tuple[IKSolution, ...], position_only: bool) -> IKResult:
     q = q.copy()
     found = _singularities(robot, q)
     solver = _solver(robot)
-    if solver == "planar2" and np.hypot(tf[0, 3], tf[1, 3]) < SINGULAR_EPS:
+    if solver == "planar2" and position_only and np.hypot(tf[0, 3], tf[1, 3]) < SINGULAR_EPS:
         q[0] = ref[0]  # any θ1: keep the current one
         return IKResult(IKStatus.DEGENERATE, q, cfg,
                         "the target is the shoulder itself (θ2 = 180°); every θ1 "
