@@ -130,10 +130,10 @@ def _cmd_fk(args: argparse.Namespace) -> int:
     q = _joint_values(robot, args.q, args.allow_out_of_range)
     shown = robot.to_display(q)
     if args.frames:
-        frames = robot.fk_all(q)[1 : robot.dof + 1]
-        labelled = [(f"0T{i}", t) for i, t in enumerate(frames, start=1)]
-        if robot.tool_matrix != tuple(tuple(r) for r in np.eye(4).tolist()):
-            labelled.append(("0Ttool", robot.fk_all(q)[-1]))
+        frames = robot.fk_all(q)
+        labelled = [(f"0T{i}", t) for i, t in enumerate(frames[1 : robot.dof + 1], start=1)]
+        if robot.tool_or_none() is not None:
+            labelled.append(("0Ttool", frames[-1]))
     else:
         labelled = [(f"0T{robot.dof}", robot.fk(q))]
     if args.json:

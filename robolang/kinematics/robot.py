@@ -189,11 +189,11 @@ class Robot:
         qa = np.asarray(q, dtype=np.float64)
         self._check_q(qa)
         if qa.ndim == 2:
-            return fk_batch(self.rows, qa, self._base_or_none(), self._tool_or_none())
+            return fk_batch(self.rows, qa, self.base_or_none(), self.tool_or_none())
         from robolang.kinematics import pin_model  # heavy import, only when first needed
 
         t = pin_model.tool_pose(self, qa)
-        base = self._base_or_none()
+        base = self.base_or_none()
         return t if base is None else np.asarray(base @ t, dtype=np.float64)
 
     def fk_all(self, q: FloatArray | Iterable[float]) -> FloatArray:
@@ -205,7 +205,7 @@ class Robot:
         self._check_q(qa)
         single = qa.ndim == 1
         frames = fk_batch(
-            self.rows, np.atleast_2d(qa), self._base_or_none(), self._tool_or_none(), True
+            self.rows, np.atleast_2d(qa), self.base_or_none(), self.tool_or_none(), True
         )
         return np.asarray(frames[0] if single else frames, dtype=np.float64)
 
@@ -255,10 +255,12 @@ class Robot:
 
         return to_urdf(self)
 
-    def _base_or_none(self) -> FloatArray | None:
+    def base_or_none(self) -> FloatArray | None:
+        """The base transform, or ``None`` when it is the identity (nothing to apply)."""
         return None if self.base_matrix == _IDENTITY else self.base
 
-    def _tool_or_none(self) -> FloatArray | None:
+    def tool_or_none(self) -> FloatArray | None:
+        """The tool transform, or ``None`` when it is the identity (nothing to apply)."""
         return None if self.tool_matrix == _IDENTITY else self.tool
 
 

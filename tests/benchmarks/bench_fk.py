@@ -6,21 +6,10 @@ for the PUMA, single ≤ 10 µs. Prints the median of 7 repeats.
 
 from __future__ import annotations
 
-import statistics
-import time
-
 import numpy as np
+from timing import median_seconds  # sibling module: run as a script
 
 import robolang
-
-
-def _median(fn, repeats: int = 7) -> float:  # type: ignore[no-untyped-def]
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
 
 
 def main() -> None:
@@ -28,7 +17,7 @@ def main() -> None:
     rng = np.random.default_rng(0)
     qs = puma.lower + rng.random((100_000, 6)) * (puma.upper - puma.lower)
     puma.fk(qs[0])  # build the Pinocchio model once
-    batch = _median(lambda: puma.fk(qs))
+    batch = median_seconds(lambda: puma.fk(qs))
     print(f"batch FK, 100k PUMA configurations: {batch * 1e3:.1f} ms = "  # noqa: T201
           f"{100_000 / batch / 1e6:.2f} M configs/s")
     singles = qs[:20_000]
@@ -37,7 +26,7 @@ def main() -> None:
         for q in singles:
             puma.fk(q)
 
-    single = _median(run_single) / len(singles)
+    single = median_seconds(run_single) / len(singles)
     print(f"single FK (public API, Pinocchio): {single * 1e6:.2f} µs")  # noqa: T201
 
 

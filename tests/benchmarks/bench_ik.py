@@ -7,23 +7,11 @@ Prints medians of 7 repeats.
 
 from __future__ import annotations
 
-import statistics
-import time
-from collections.abc import Callable
-
 import numpy as np
+from timing import median_seconds  # sibling module: run as a script
 
 import robolang
 from robolang.kinematics.ik.numeric import solve_numeric
-
-
-def _median(fn: Callable[[], object], repeats: int = 7) -> float:
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
 
 
 def main() -> None:
@@ -38,15 +26,15 @@ def main() -> None:
         for t in few:
             puma.ik_all(t)
 
-    per_pose = _median(singles) / len(few)
+    per_pose = median_seconds(singles) / len(few)
     print(f"PUMA ik_all, one pose (all 8 solutions): {per_pose * 1e6:.1f} µs")  # noqa: T201
 
     def chosen() -> None:
         for t, q in zip(few, qs[:2000], strict=True):
             puma.ik(t, near=q)
 
-    print(f"PUMA ik (choose nearest), one pose: {_median(chosen) / len(few) * 1e6:.1f} µs")  # noqa: T201
-    batch = _median(lambda: puma.ik_all(ts))
+    print(f"PUMA ik (choose nearest), one pose: {median_seconds(chosen) / len(few) * 1e6:.1f} µs")  # noqa: T201
+    batch = median_seconds(lambda: puma.ik_all(ts))
     print(f"PUMA ik_all batched, 100k poses: {batch * 1e3:.0f} ms = "  # noqa: T201
           f"{len(ts) / batch / 1e3:.0f}k poses/s")
     noise = rng.normal(0, 0.05, (200, 6))
@@ -56,7 +44,7 @@ def main() -> None:
         for t, q0 in pairs:
             solve_numeric(puma, t, q0)
 
-    print(f"numeric DLS, warm start (0.05 rad off): {_median(numeric, 3) / len(pairs) * 1e3:.3f} ms"  # noqa: T201
+    print(f"numeric DLS, warm start (0.05 rad off): {median_seconds(numeric, 3) / len(pairs) * 1e3:.3f} ms"  # noqa: T201
           " per pose")
 
 

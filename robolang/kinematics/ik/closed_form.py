@@ -4,6 +4,8 @@ Every solver takes flange poses in DH frame 0, ``Tf`` of shape (N, 4, 4), and re
 :class:`Candidates`: joint values (N, S, n) of every solution branch (principal angles), a
 mask (N, S) of the branches that exist geometrically, and the indicators of each branch.
 Joint limits and 2π wrapping are applied afterwards (:mod:`robolang.kinematics.ik.solve`).
+:func:`closed_form_for` checks a table's structure once and binds the solver to it; the
+``*_batch`` functions assume that check has passed.
 
 Derivations (in the seed's notation) are in docs/pages/inverse-kinematics.md. For a spherical
 wrist whose rows have α = (−90°, 90°, 0), ``³R₆ = R_z,θ4 · R_y,θ5 · R_z,θ6``: joints 4–6 are
@@ -15,7 +17,9 @@ return θ4 = 0 there and the solve step moves θ4 to the current value (a singul
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 
@@ -208,7 +212,6 @@ def _check_stanford(rows: tuple[DHRow, ...]) -> None:
 
 def stanford_batch(rows: tuple[DHRow, ...], tf: FloatArray) -> Candidates:
     """All 4 Stanford-arm branches (RIGHTY/LEFTY × NOFLIP/FLIP); d3 > 0 always."""
-    _check_stanford(rows)
     n = tf.shape[0]
     d1, d2, d6 = rows[0].d, rows[1].d, rows[5].d
     pw = tf[:, :3, 3] - d6 * tf[:, :3, 2]
@@ -246,18 +249,35 @@ def stanford_config_of(rows: tuple[DHRow, ...], q: FloatArray) -> ArmConfig:
 CARTESIAN_CONFIGS = (ArmConfig(None, None, Wrist.NOFLIP), ArmConfig(None, None, Wrist.FLIP))
 
 
-def cartesian_batch(rows: tuple[DHRow, ...], tf: FloatArray) -> Candidates:
-    """Three prismatic axes (a linear system) + spherical wrist: 2 branches."""
+def _check_cartesian(rows: tuple[DHRow, ...]) -> None:
     _require(len(rows) == 6 and all(r.joint_type.value == "prismatic" for r in rows[:3]),
              "joints P P P + wrist")
     _require(spherical_wrist_rows(rows) and _close(rows[3].d, 0), "a spherical wrist, d4 = 0")
+
+
+@dataclass(frozen=True)
+class CartesianGeometry:
+    """Constants of a PPP arm: o3(q) = o3(0) + [z0 z1 z2]·q, and the constant ⁰R₃."""
+
+    inverse_axes: FloatArray  # [z0 z1 z2]⁻¹
+    origin: FloatArray  # o3 at q = 0
+    r03: FloatArray
+    d6: float
+
+    @staticmethod
+    def of(rows: tuple[DHRow, ...]) -> CartesianGeometry:
+        """Evaluate the prismatic part once (its axes do not move)."""
+        zero = fk_batch(rows[:3], np.zeros((1, 3)), all_frames=True)[0]
+        axes = np.column_stack([zero[0][:3, 2], zero[1][:3, 2], zero[2][:3, 2]])
+        return CartesianGeometry(np.linalg.inv(axes), zero[3][:3, 3], zero[3][:3, :3], rows[5].d)
+
+
+def cartesian_batch(g: CartesianGeometry, tf: FloatArray) -> Candidates:
+    """Three prismatic axes (a linear system) + spherical wrist: 2 branches."""
     n = tf.shape[0]
-    zero = fk_batch(rows[:3], np.zeros((1, 3)), all_frames=True)[0]
-    # o3(q) = o3(0) + q1·z0 + q2·z1 + q3·z2, with constant axes (prismatic joints)
-    axes = np.column_stack([zero[0][:3, 2], zero[1][:3, 2], zero[2][:3, 2]])
-    pw = tf[:, :3, 3] - rows[5].d * tf[:, :3, 2]
-    lin = np.linalg.solve(axes, (pw - zero[3][:3, 3]).T).T  # (N, 3)
-    r36 = zero[3][:3, :3].T @ tf[:, :3, :3]
+    pw = tf[:, :3, 3] - g.d6 * tf[:, :3, 2]
+    lin = (pw - g.origin) @ g.inverse_axes.T  # (N, 3)
+    r36 = g.r03.T @ tf[:, :3, :3]
     noflip, flip = wrist_zyz(r36)
     q = np.empty((n, 2, 6))
     q[:, :, :3] = lin[:, None, :]
@@ -274,14 +294,17 @@ def wrist_config_of(q: FloatArray) -> ArmConfig:
 # ------------------------------------------------------------------------------ cylindrical
 
 
-def cylindrical_batch(rows: tuple[DHRow, ...], tf: FloatArray) -> Candidates:
-    """R P P: waist angle, lift, reach from the position alone (1 branch)."""
+def _check_cylindrical(rows: tuple[DHRow, ...]) -> None:
     _require(len(rows) == 3 and rows[0].is_revolute and not rows[1].is_revolute
              and not rows[2].is_revolute, "joints R P P")
     _require(_close(rows[0].alpha, 0) and _close(rows[1].alpha, -90 * DEG)
              and _close(rows[2].alpha, 0) and all(_close(r.a, 0) for r in rows)
              and _close(rows[1].theta, 0) and _close(rows[2].theta, 0)
              and _close(rows[0].offset, 0), "the cylindrical table (α = 0, −90°, 0)")
+
+
+def cylindrical_batch(rows: tuple[DHRow, ...], tf: FloatArray) -> Candidates:
+    """R P P: waist angle, lift, reach from the position alone (1 branch)."""
     p = tf[:, :3, 3]
     # o3 = (−s1·q3, c1·q3, d1 + q2 + offset2), q3 = reach + offset3 (see robots.md)
     t1 = np.arctan2(-p[:, 0], p[:, 1])
@@ -296,10 +319,13 @@ def cylindrical_batch(rows: tuple[DHRow, ...], tf: FloatArray) -> Candidates:
 PLANAR_CONFIGS = (ArmConfig(None, Elbow.ABOVE, None), ArmConfig(None, Elbow.BELOW, None))
 
 
-def planar2_batch(rows: tuple[DHRow, ...], tf: FloatArray) -> Candidates:
-    """Two-link planar arm: both elbow branches (θ2 < 0 is ABOVE, θ2 > 0 BELOW)."""
+def _check_planar2(rows: tuple[DHRow, ...]) -> None:
     _require(len(rows) == 2 and all(r.is_revolute and _close(r.alpha, 0) and _close(r.d, 0)
                                     and _close(r.offset, 0) for r in rows), "joints R R, α = 0")
+
+
+def planar2_batch(rows: tuple[DHRow, ...], tf: FloatArray) -> Candidates:
+    """Two-link planar arm: both elbow branches (θ2 < 0 is ABOVE, θ2 > 0 BELOW)."""
     l1, l2 = rows[0].a, rows[1].a
     x, y = tf[:, 0, 3], tf[:, 1, 3]
     c2 = (x * x + y * y - l1 * l1 - l2 * l2) / (2 * l1 * l2)
@@ -318,14 +344,54 @@ def planar2_full_pose(rows: tuple[DHRow, ...], tf: FloatArray) -> FloatArray:
     arm stretched (where arccos of the elbow cosine loses half the digits) and at the
     origin (where the position alone is degenerate). The caller checks the pose.
     """
-    l1, l2 = rows[0].a, rows[1].a
+    l2 = rows[1].a  # |(x, y) − l2·(cψ, sψ)| = l1 is what the caller's pose check verifies
     psi = math.atan2(tf[1, 0], tf[0, 0])
     t1 = math.atan2(tf[1, 3] - l2 * math.sin(psi), tf[0, 3] - l2 * math.cos(psi))
     t2 = (psi - t1 + math.pi) % (2 * math.pi) - math.pi
-    del l1  # |(x, y) − l2·(cψ, sψ)| = l1 is what the pose check verifies
     return np.array([t1, t2])
 
 
 def planar2_config_of(q: FloatArray) -> ArmConfig:
     """ABOVE when sin θ2 < 0 (the elbow on the +y side of a target on +x), else BELOW."""
     return ArmConfig(None, Elbow.ABOVE if math.sin(float(q[1])) < 0 else Elbow.BELOW, None)
+
+
+# ------------------------------------------------------------------------------ registry
+
+
+@dataclass(frozen=True)
+class ClosedForm:
+    """A robot's closed-form solver, bound to its (checked) table."""
+
+    kind: str  # the model file's ``ik`` key: puma560, stanford, cartesian, cylindrical, planar2
+    batch: Callable[[FloatArray], Candidates]
+    config_of: Callable[[FloatArray], ArmConfig]
+    puma: PumaGeometry | None = None  # the PUMA's lengths (its float-only path uses them)
+
+
+def _no_indicators(q: FloatArray) -> ArmConfig:
+    return ArmConfig()
+
+
+def closed_form_for(kind: str, rows: tuple[DHRow, ...]) -> ClosedForm | None:
+    """The closed form a model's ``ik`` key names, or ``None`` for ``numeric``/unknown keys.
+
+    Raises :class:`StructureError` when the table does not have the structure it assumes.
+    """
+    if kind == "puma560":
+        g = PumaGeometry.of(rows)
+        return ClosedForm(kind, partial(puma_batch, g), partial(puma_config_of, g), g)
+    if kind == "stanford":
+        _check_stanford(rows)
+        return ClosedForm(kind, partial(stanford_batch, rows), partial(stanford_config_of, rows))
+    if kind == "cartesian":
+        _check_cartesian(rows)
+        return ClosedForm(kind, partial(cartesian_batch, CartesianGeometry.of(rows)),
+                          wrist_config_of)
+    if kind == "cylindrical":
+        _check_cylindrical(rows)
+        return ClosedForm(kind, partial(cylindrical_batch, rows), _no_indicators)
+    if kind == "planar2":
+        _check_planar2(rows)
+        return ClosedForm(kind, partial(planar2_batch, rows), planar2_config_of)
+    return None

@@ -38,17 +38,12 @@ POSE_TOL = 1e-9
 def to_frame0_flange(robot: Robot, t: FloatArray) -> FloatArray:
     """World ← tool poses (…, 4, 4) to frame 0 ← flange, the solvers' input."""
     out = t
-    if robot.base_matrix != _identity_of(robot):
-        out = rigid_inverse(robot.base) @ out
-    if robot.tool_matrix != _identity_of(robot):
-        out = out @ rigid_inverse(robot.tool)
+    base, tool = robot.base_or_none(), robot.tool_or_none()
+    if base is not None:
+        out = rigid_inverse(base) @ out
+    if tool is not None:
+        out = out @ rigid_inverse(tool)
     return out
-
-
-def _identity_of(robot: Robot) -> object:
-    from robolang.kinematics.robot import _IDENTITY
-
-    return _IDENTITY
 
 
 def wrap_into_limits(q: FloatArray, robot: Robot, ref: FloatArray) -> tuple[FloatArray, np.ndarray]:
@@ -144,64 +139,47 @@ def _fast_rigid(t: FloatArray) -> bool:
 # ------------------------------------------------------------------------------ candidates
 
 
-def _solver(robot: Robot) -> str:
-    """The closed-form solver that applies, or ``numeric``."""
-    cached = robot._cache.get("ik_solver")
-    if cached is None:
-        cached = robot.ik_solver
+def _closed_form(robot: Robot) -> cf.ClosedForm | None:
+    """The robot's closed-form solver (built and cached once), or ``None``: numeric."""
+    if "ik" not in robot._cache:
         try:
-            if cached == "puma560":
-                robot._cache["puma"] = cf.PumaGeometry.of(robot.rows)
-            elif cached == "stanford":
-                cf.stanford_batch(robot.rows, np.eye(4)[None])
-            elif cached == "cartesian":
-                cf.cartesian_batch(robot.rows, np.eye(4)[None])
-            elif cached == "cylindrical":
-                cf.cylindrical_batch(robot.rows, np.eye(4)[None])
-            elif cached == "planar2":
-                cf.planar2_batch(robot.rows, np.eye(4)[None])
-            else:
-                cached = "numeric"
+            robot._cache["ik"] = cf.closed_form_for(robot.ik_solver, robot.rows)
         except cf.StructureError:
-            cached = "numeric"  # the table does not fit the closed form: solve numerically
-        robot._cache["ik_solver"] = cached
-    return str(cached)
+            robot._cache["ik"] = None  # the table does not fit the closed form: numeric
+    found: cf.ClosedForm | None = robot._cache["ik"]
+    return found
+
+
+def _solver(robot: Robot) -> str:
+    """The kind of closed-form solver that applies, or ``numeric``."""
+    closed = _closed_form(robot)
+    return "numeric" if closed is None else closed.kind
+
+
+def _puma(robot: Robot) -> cf.PumaGeometry:
+    closed = _closed_form(robot)
+    assert closed is not None and closed.puma is not None
+    return closed.puma
 
 
 def candidates_batch(robot: Robot, tf: FloatArray) -> cf.Candidates:
     """All closed-form branches for flange poses (N, 4, 4) in frame 0."""
-    solver = _solver(robot)
-    if solver == "puma560":
-        return cf.puma_batch(robot._cache["puma"], tf)
-    if solver == "stanford":
-        return cf.stanford_batch(robot.rows, tf)
-    if solver == "cartesian":
-        return cf.cartesian_batch(robot.rows, tf)
-    if solver == "cylindrical":
-        return cf.cylindrical_batch(robot.rows, tf)
-    if solver == "planar2":
-        return cf.planar2_batch(robot.rows, tf)
-    raise ValueError(f"{robot.name} has no closed-form IK; use Robot.ik (numeric)")
+    closed = _closed_form(robot)
+    if closed is None:
+        raise ValueError(f"{robot.name} has no closed-form IK; use Robot.ik (numeric)")
+    return closed.batch(tf)
 
 
 def config_of(robot: Robot, q: FloatArray) -> ArmConfig:
     """The configuration indicators of joint vector ``q``."""
-    solver = _solver(robot)
-    if solver == "puma560":
-        return cf.puma_config_of(robot._cache["puma"], q)
-    if solver == "stanford":
-        return cf.stanford_config_of(robot.rows, q)
-    if solver == "cartesian":
-        return cf.wrist_config_of(q)
-    if solver == "planar2":
-        return cf.planar2_config_of(q)
-    return ArmConfig()
+    closed = _closed_form(robot)
+    return ArmConfig() if closed is None else closed.config_of(q)
 
 
 def _single_candidates(robot: Robot, tf: FloatArray) -> tuple[list[tuple[float, ...]], bool,
                                                               tuple[ArmConfig, ...]]:
     if _solver(robot) == "puma560":
-        qs, exists = puma_single(robot._cache["puma"], tf)
+        qs, exists = puma_single(_puma(robot), tf)
         return qs, exists, cf.PUMA_CONFIGS
     c = candidates_batch(robot, tf[None])
     return [tuple(q) for q in c.q[0].tolist()], bool(c.exists[0].any()), c.configs
@@ -224,7 +202,7 @@ def _fmt_range(robot: Robot, index: int) -> str:
 def _unreachable_message(robot: Robot, tf: FloatArray) -> str:
     solver = _solver(robot)
     if solver == "puma560":
-        g: cf.PumaGeometry = robot._cache["puma"]
+        g = _puma(robot)
         pw = tf[:3, 3] - g.d6 * tf[:3, 2]
         rho2 = pw[0] ** 2 + pw[1] ** 2 - g.d2**2
         if rho2 < 0:
@@ -258,7 +236,7 @@ def _singularities(robot: Robot, q: FloatArray) -> list[str]:
     if solver in ("puma560", "stanford", "cartesian") and abs(math.sin(q[4])) < SINGULAR_EPS:
         found.append("wrist (θ5 = 0: joints 4 and 6 aligned, only θ4 + θ6 is defined)")
     if solver == "puma560":
-        g: cf.PumaGeometry = robot._cache["puma"]
+        g = _puma(robot)
         r = g.a2 * math.cos(q[1]) + g.a3 * math.cos(q[1] + q[2]) + g.d4 * math.sin(q[1] + q[2])
         if abs(r) < SINGULAR_EPS:
             found.append("shoulder (the wrist centre on the cylinder of radius d2 about z0)")
@@ -408,7 +386,8 @@ def _finish(robot: Robot, tf: FloatArray, q: FloatArray, cfg: ArmConfig, ref: Fl
 
 
 def _solve_numeric(robot: Robot, t: FloatArray, ref: FloatArray, position_only: bool) -> IKResult:
-    target0 = t if robot.base_matrix == _identity_of(robot) else rigid_inverse(robot.base) @ t
+    base = robot.base_or_none()
+    target0 = t if base is None else rigid_inverse(base) @ t
     res = solve_numeric(robot, target0, ref, position_only)
     if not res.converged:
         return IKResult(IKStatus.NOT_CONVERGED, None, None,
