@@ -1,8 +1,9 @@
-"""Command-line interface: ``robolang robots | fk | ik | urdf …``; the only module that prints.
+"""Command-line interface: ``robolang check | robots | fk | ik | urdf …``; the only module that prints.
 
 Numbers on the command line are the seed's convention: degrees and millimetres in and out
-(prismatic joints in millimetres). Exit codes: 0 success, 2 bad arguments or input
-(one-line message, never a traceback), 3 no IK solution, 70 internal error.
+(prismatic joints in millimetres). Exit codes: 0 success, 1 the program has errors
+(``check``), 2 bad arguments or an unreadable file (one-line message, never a traceback),
+3 no IK solution, 70 internal error.
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ if TYPE_CHECKING:
     from robolang.kinematics.robot import Robot
 
 EXIT_OK = 0
+EXIT_PROGRAM_ERROR = 1
 EXIT_USAGE = 2
 EXIT_NO_SOLUTION = 3
 EXIT_INTERNAL = 70
@@ -254,6 +256,61 @@ def _cmd_ik(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+# ------------------------------------------------------------------------------ check
+
+
+def _cmd_check(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from robolang.diagnostics import render_all
+
+    worst = EXIT_OK
+    everything: list[dict[str, object]] = []
+    for name in args.files:
+        path = Path(name)
+        dialect = args.dialect or path.suffix.lower().lstrip(".")
+        if dialect not in ("al", "aml"):
+            raise UsageError(f"{name}: cannot tell the language from the extension; use .al or --dialect al")
+        if dialect == "aml":
+            raise UsageError(f"{name}: the AML front end is not available yet; only AL (.al) can be checked")
+        try:
+            from robolang.al import check_file
+
+            checked = check_file(path, strict=args.strict, allow_outside=args.allow_outside)
+        except FileNotFoundError:
+            print(f"robolang: error: cannot read {name}: no such file", file=sys.stderr)
+            worst = EXIT_USAGE
+            continue
+        except IsADirectoryError:
+            print(f"robolang: error: cannot read {name}: it is a folder", file=sys.stderr)
+            worst = EXIT_USAGE
+            continue
+        except (OSError, UnicodeDecodeError) as exc:
+            print(f"robolang: error: cannot read {name}: {exc}", file=sys.stderr)
+            worst = EXIT_USAGE
+            continue
+        errors = sum(d.is_error for d in checked.diagnostics)
+        warnings = len(checked.diagnostics) - errors
+        if args.json:
+            everything.extend(d.to_json() for d in checked.diagnostics)
+        elif checked.diagnostics:
+            print(render_all(checked.diagnostics, checked.sources), file=sys.stderr)
+            print(file=sys.stderr)
+        if args.ir and checked.program is not None and not args.json:
+            from robolang.ir.format import format_program
+
+            print(format_program(checked.program), end="")
+        elif not args.json:
+            status = "ok" if not errors else f"{errors} error{'s' if errors != 1 else ''}"
+            extra = f", {warnings} warning{'s' if warnings != 1 else ''}" if warnings else ""
+            print(f"{name}: {status}{extra}", file=sys.stderr)
+        if errors and worst == EXIT_OK:
+            worst = EXIT_PROGRAM_ERROR
+    if args.json:
+        print(json.dumps(everything, indent=2, ensure_ascii=False))
+    return worst
+
+
 # ------------------------------------------------------------------------------ parser
 
 
@@ -265,6 +322,17 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"robolang {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+
+    p = sub.add_parser("check", help="check programs: syntax, names, types and dimensions")
+    p.add_argument("files", nargs="+", metavar="FILE", help=".al program files")
+    p.add_argument("--strict", action="store_true",
+                   help="every variable must be declared (no declaring by first assignment)")
+    p.add_argument("--json", action="store_true", help="print the diagnostics as a JSON list")
+    p.add_argument("--ir", action="store_true", help="print the checked intermediate representation")
+    p.add_argument("--dialect", choices=("al", "aml"), help="the language (default: from the extension)")
+    p.add_argument("--allow-outside", action="store_true",
+                   help="let REQUIRE reach files outside the program's folder")
+    p.set_defaults(func=_cmd_check)
 
     p = sub.add_parser("robots", help="list the robot models")
     p.add_argument("--json", action="store_true", help="print JSON")

@@ -1,0 +1,167 @@
+"""Reads an AL file and the files it REQUIREs into one node tree (includes resolved, cycles caught).
+
+``REQUIRE "file"`` names a file relative to the including file. It may not reach outside the
+folder of the main file unless the caller allows it (``robolang check --allow-outside``). A
+file required twice is included once.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from robolang.al import nodes as n
+from robolang.al.parser import parse_tree
+from robolang.al.transform import to_program
+from robolang.diagnostics import Diagnostic, RobolangError, error
+from robolang.source import SourceFile
+
+
+@dataclass
+class Loaded:
+    """The spliced program, every source file read (by display name), and diagnostics so far."""
+
+    program: n.Program | None
+    sources: dict[str, SourceFile] = field(default_factory=dict)
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        """True when nothing so far is an error."""
+        return self.program is not None and not any(d.is_error for d in self.diagnostics)
+
+
+def parse_source(source: SourceFile) -> tuple[n.Program, list[Diagnostic]]:
+    """Parse one file (no includes); raises RobolangError on a syntax error."""
+    return to_program(parse_tree(source), source)
+
+
+class _Loader:
+    def __init__(self, root: Path, allow_outside: bool) -> None:
+        self.root = root.resolve()
+        self.allow_outside = allow_outside
+        self.result = Loaded(None)
+        self.seen: set[Path] = set()
+        self.stack: list[Path] = []
+
+    def load(self, source: SourceFile) -> n.Program | None:
+        self.result.sources[source.name] = source
+        try:
+            program, warnings = parse_source(source)
+        except RobolangError as exc:
+            self.result.diagnostics.extend(exc.diagnostics)
+            return None
+        self.result.diagnostics.extend(warnings)
+        if source.path is not None:
+            self.stack.append(source.path.resolve())
+        base = source.path.parent if source.path is not None else Path.cwd()
+        body = self._splice(program.body, base, top=True)
+        if source.path is not None:
+            self.stack.pop()
+        return n.Program(program.file, body, program.span)
+
+    def _splice(self, body: tuple[n.Stmt, ...], base: Path, top: bool) -> tuple[n.Stmt, ...]:
+        out: list[n.Stmt] = []
+        for stmt in body:
+            if isinstance(stmt, n.Require):
+                if not top:
+                    self.result.diagnostics.append(
+                        error(
+                            "E502",
+                            "REQUIRE must be at the top level of a file or of its outermost block",
+                            stmt.span,
+                        )
+                    )
+                    continue
+                included = self._include(stmt, base)
+                if included is not None:
+                    out.append(included)
+            elif isinstance(stmt, n.Block) and top:
+                out.append(
+                    n.Block(
+                        self._splice(stmt.body, base, top=False),
+                        stmt.name,
+                        stmt.end_name,
+                        stmt.span,
+                        stmt.end_span,
+                    )
+                )
+            else:
+                self._reject_nested(stmt)
+                out.append(stmt)
+        return tuple(out)
+
+    def _reject_nested(self, stmt: n.Stmt) -> None:
+        # A REQUIRE deeper inside (IF, loops, nested blocks) is not an include point.
+        if isinstance(stmt, n.Block):
+            for s in stmt.body:
+                if isinstance(s, n.Require):
+                    self.result.diagnostics.append(
+                        error(
+                            "E502",
+                            "REQUIRE must be at the top level of a file or of its outermost block",
+                            s.span,
+                        )
+                    )
+                else:
+                    self._reject_nested(s)
+
+    def _include(self, stmt: n.Require, base: Path) -> n.Included | None:
+        target = (base / stmt.path).resolve()
+        if not self.allow_outside and not target.is_relative_to(self.root):
+            self.result.diagnostics.append(
+                error(
+                    "E501",
+                    f"REQUIRE {stmt.path!r} reaches outside the program's folder {self.root}",
+                    stmt.span,
+                    hint="move the file under the program's folder, or pass --allow-outside",
+                )
+            )
+            return None
+        if target in self.stack:
+            self.result.diagnostics.append(
+                error(
+                    "E503",
+                    f"REQUIRE {stmt.path!r} includes itself (directly or through other files)",
+                    stmt.span,
+                )
+            )
+            return None
+        if target in self.seen:
+            return n.Included(stmt.path, (), stmt.span)
+        self.seen.add(target)
+        try:
+            source = SourceFile.read(target, _display_name(target))
+        except FileNotFoundError:
+            self.result.diagnostics.append(
+                error(
+                    "E504", f"cannot find the REQUIRE'd file {stmt.path!r} (looked for {target})", stmt.span
+                )
+            )
+            return None
+        except (OSError, UnicodeDecodeError) as exc:
+            self.result.diagnostics.append(
+                error("E505", f"cannot read the REQUIRE'd file {stmt.path!r}: {exc}", stmt.span)
+            )
+            return None
+        program = self.load(source)
+        if program is None:
+            return None
+        return n.Included(source.name, program.body, stmt.span)
+
+
+def _display_name(path: Path) -> str:
+    try:
+        return str(path.relative_to(Path.cwd()))
+    except ValueError:
+        return str(path)
+
+
+def load(source: SourceFile, allow_outside: bool = False) -> Loaded:
+    """Parse ``source`` and everything it REQUIREs; syntax errors become diagnostics."""
+    root = source.path.parent if source.path is not None else Path.cwd()
+    loader = _Loader(root, allow_outside)
+    if source.path is not None:
+        loader.seen.add(source.path.resolve())
+    loader.result.program = loader.load(source)
+    return loader.result

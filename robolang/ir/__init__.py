@@ -1,0 +1,1 @@
+"""The dialect-neutral intermediate representation that both front ends produce and the executor runs."""
