@@ -11,6 +11,8 @@ nav:
   - Robot library: robots.md
   - Inverse kinematics: inverse-kinematics.md
   - Units: units.md
+  - AL language: al-language.md
+  - AL diagnostics: al-diagnostics.md
   - Command line: cli.md
 markdown_extensions:
   - toc:

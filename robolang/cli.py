@@ -266,28 +266,35 @@ def _cmd_check(args: argparse.Namespace) -> int:
 
     worst = EXIT_OK
     everything: list[dict[str, object]] = []
+    def unusable(message: str) -> None:
+        nonlocal worst
+        print(f"robolang: error: {message}", file=sys.stderr)
+        worst = EXIT_USAGE
+
     for name in args.files:
         path = Path(name)
         dialect = args.dialect or path.suffix.lower().lstrip(".")
+        if path.is_dir():
+            unusable(f"cannot read {name}: it is a folder")
+            continue
         if dialect not in ("al", "aml"):
-            raise UsageError(f"{name}: cannot tell the language from the extension; use .al or --dialect al")
+            unusable(f"{name}: cannot tell the language from the extension; use .al or --dialect al")
+            continue
         if dialect == "aml":
-            raise UsageError(f"{name}: the AML front end is not available yet; only AL (.al) can be checked")
+            unusable(f"{name}: the AML front end is not available yet; only AL (.al) can be checked")
+            continue
         try:
             from robolang.al import check_file
 
             checked = check_file(path, strict=args.strict, allow_outside=args.allow_outside)
         except FileNotFoundError:
-            print(f"robolang: error: cannot read {name}: no such file", file=sys.stderr)
-            worst = EXIT_USAGE
+            unusable(f"cannot read {name}: no such file")
             continue
-        except IsADirectoryError:
-            print(f"robolang: error: cannot read {name}: it is a folder", file=sys.stderr)
-            worst = EXIT_USAGE
+        except UnicodeDecodeError as exc:
+            unusable(f"cannot read {name}: it is not UTF-8 text ({exc.reason} at byte {exc.start})")
             continue
-        except (OSError, UnicodeDecodeError) as exc:
-            print(f"robolang: error: cannot read {name}: {exc}", file=sys.stderr)
-            worst = EXIT_USAGE
+        except OSError as exc:
+            unusable(f"cannot read {name}: {exc.strerror or exc}")
             continue
         errors = sum(d.is_error for d in checked.diagnostics)
         warnings = len(checked.diagnostics) - errors

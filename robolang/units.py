@@ -15,6 +15,7 @@ seed course is the degree (``grados``), not the gradian.
 from __future__ import annotations
 
 import difflib
+import functools
 import math
 import re
 from collections.abc import Mapping
@@ -40,15 +41,16 @@ class Dim:
     def _of(values: tuple[Fraction, ...]) -> Dim:
         return Dim(*values)
 
+    # Fraction arithmetic is slow and a checker combines the same few dimensions over and over,
+    # so the three operations are memoised (Dim is immutable and hashable).
     def __mul__(self, other: Dim) -> Dim:
-        return Dim._of(tuple(a + b for a, b in zip(self._exponents(), other._exponents(), strict=True)))
+        return _mul(self, other)
 
     def __truediv__(self, other: Dim) -> Dim:
-        return Dim._of(tuple(a - b for a, b in zip(self._exponents(), other._exponents(), strict=True)))
+        return _div(self, other)
 
     def __pow__(self, n: int | Fraction) -> Dim:
-        k = Fraction(n)
-        return Dim._of(tuple(a * k for a in self._exponents()))
+        return _pow(self, Fraction(n))
 
     def sqrt(self) -> Dim:
         """Halve every exponent (the dimension of a square root)."""
@@ -74,6 +76,21 @@ class Dim:
 
     def __str__(self) -> str:
         return self.name
+
+
+@functools.lru_cache(maxsize=4096)
+def _mul(a: Dim, b: Dim) -> Dim:
+    return Dim._of(tuple(x + y for x, y in zip(a._exponents(), b._exponents(), strict=True)))
+
+
+@functools.lru_cache(maxsize=4096)
+def _div(a: Dim, b: Dim) -> Dim:
+    return Dim._of(tuple(x - y for x, y in zip(a._exponents(), b._exponents(), strict=True)))
+
+
+@functools.lru_cache(maxsize=4096)
+def _pow(a: Dim, k: Fraction) -> Dim:
+    return Dim._of(tuple(x * k for x in a._exponents()))
 
 
 DIMENSIONLESS = Dim()

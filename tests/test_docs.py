@@ -4,13 +4,18 @@
 * ``console`` blocks: each ``$ robolang …`` line runs as a subprocess; the lines after it, up
   to the next ``$``, are its expected stdout+stderr, and an optional last ``[exit N]`` line
   is its expected exit code (default 0);
-* ``toml`` blocks of the robot page are loaded as robot model files.
+* ``toml`` blocks of the robot page are loaded as robot model files;
+* ``al`` blocks are checked: no errors and no warnings, unless the fence says which codes it
+  expects (```` ```al errors=E301 ```` or ```` warns=W101 ````); ``file=NAME.al`` also writes the
+  block to NAME.al next to the page's console commands (which run in a folder that holds a copy
+  of ``programs/``).
 """
 
 from __future__ import annotations
 
 import re
 import shlex
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -21,7 +26,7 @@ from tests.conftest import REPO
 
 PAGES = sorted((REPO / "docs" / "pages").glob("*.md"))
 DOCUMENTS = [*PAGES, REPO / "README.md"]
-FENCE = re.compile(r"^```(\w*)[^\n]*\n(.*?)^```", re.MULTILINE | re.DOTALL)
+FENCE = re.compile(r"^```([\w-]*)([^\n]*)\n(.*?)^```", re.MULTILINE | re.DOTALL)
 
 
 def _blocks(kind: str) -> list[tuple[str, int, str]]:
@@ -30,8 +35,27 @@ def _blocks(kind: str) -> list[tuple[str, int, str]]:
         text = page.read_text(encoding="utf-8")
         for m in FENCE.finditer(text):
             if m.group(1) == kind:
-                out.append((page.name, text.count("\n", 0, m.start()) + 1, m.group(2)))
+                out.append((page.name, text.count("\n", 0, m.start()) + 1, m.group(3)))
     return out
+
+
+def _al_blocks() -> list[tuple[str, int, dict[str, str], str]]:
+    out = []
+    for page in DOCUMENTS:
+        text = page.read_text(encoding="utf-8")
+        for m in FENCE.finditer(text):
+            if m.group(1) == "al":
+                info = dict(item.split("=", 1) for item in m.group(2).split())
+                out.append((page.name, text.count("\n", 0, m.start()) + 1, info, m.group(3)))
+    return out
+
+
+def _prepare_folder(page: str, folder: Path) -> None:
+    """A copy of programs/ and every ``al file=…`` block of ``page``."""
+    shutil.copytree(REPO / "programs", folder / "programs")
+    for name, _, info, code in _al_blocks():
+        if name == page and "file" in info:
+            (folder / info["file"]).write_text(code, encoding="utf-8")
 
 
 def test_there_are_pages() -> None:
@@ -71,6 +95,7 @@ def test_console_blocks_match(page: str, line: int, block: str, tmp_path: Path) 
     lines = block.splitlines()
     starts = [i for i, text in enumerate(lines) if text.startswith("$ ")]
     assert starts and starts[0] == 0, f"{page}:{line}: a console block starts with '$ '"
+    _prepare_folder(page, tmp_path)
     for k, start in enumerate(starts):
         end = starts[k + 1] if k + 1 < len(starts) else len(lines)
         argv = shlex.split(lines[start][2:])
@@ -101,3 +126,34 @@ def test_toml_blocks_are_valid_robot_models(page: str, line: int, block: str,
     path.write_text(block, encoding="utf-8")
     arm = robolang.robot(str(path))
     assert arm.dof >= 1
+
+
+AL = _al_blocks()
+
+
+@pytest.mark.parametrize(("page", "line", "info", "code"), AL, ids=[f"{p}:{n}" for p, n, _, _ in AL])
+def test_al_blocks_check(page: str, line: int, info: dict[str, str], code: str, tmp_path: Path) -> None:
+    from robolang.al import check_file
+    from robolang.diagnostics import render_all
+
+    _prepare_folder(page, tmp_path)
+    path = tmp_path / info.get("file", f"block_{line}.al")
+    path.write_text(code, encoding="utf-8")
+    checked = check_file(path)
+    errors = {d.code for d in checked.diagnostics if d.is_error}
+    warnings = {d.code for d in checked.diagnostics if not d.is_error}
+    shown = render_all(checked.diagnostics, checked.sources)
+    want_errors = set(filter(None, info.get("errors", "").split(",")))
+    want_warnings = set(filter(None, info.get("warns", "").split(",")))
+    assert errors == want_errors, f"{page}:{line}: errors {sorted(errors)}\n{shown}"
+    assert warnings == want_warnings, f"{page}:{line}: warnings {sorted(warnings)}\n{shown}"
+
+
+def test_every_diagnostic_code_is_documented() -> None:
+    used: set[str] = set()
+    for module in (REPO / "robolang").rglob("*.py"):
+        used |= set(re.findall(r'"([EW]\d{3})"', module.read_text(encoding="utf-8")))
+    page = (REPO / "docs" / "pages" / "al-diagnostics.md").read_text(encoding="utf-8")
+    documented = set(re.findall(r"^\| `([EW]\d{3})` \|", page, re.MULTILINE))
+    assert used - documented == set(), "codes without a row in al-diagnostics.md"
+    assert documented - used == set(), "documented codes that nothing emits"

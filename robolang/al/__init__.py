@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gc
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -29,11 +30,19 @@ def check_source(source: SourceFile, strict: bool = False, allow_outside: bool =
     from robolang.al.check import check_program
     from robolang.al.loader import load
 
-    loaded = load(source, allow_outside=allow_outside)
-    if loaded.program is None or any(d.is_error for d in loaded.diagnostics):
-        return Checked(None, tuple(loaded.diagnostics), loaded.sources)
-    result = check_program(loaded.program, tuple(loaded.sources), strict, loaded.diagnostics)
-    return Checked(result.program, result.diagnostics, loaded.sources)
+    # A front end allocates many small objects that all stay alive until it returns, so the
+    # cyclic garbage collector only costs time here (up to half of it on long programs).
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        loaded = load(source, allow_outside=allow_outside)
+        if loaded.program is None or any(d.is_error for d in loaded.diagnostics):
+            return Checked(None, tuple(loaded.diagnostics), loaded.sources)
+        result = check_program(loaded.program, tuple(loaded.sources), strict, loaded.diagnostics)
+        return Checked(result.program, result.diagnostics, loaded.sources)
+    finally:
+        if collecting:
+            gc.enable()
 
 
 def check_text(text: str, name: str = "<input>", strict: bool = False) -> Checked:

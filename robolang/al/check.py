@@ -16,6 +16,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
 from robolang.al import nodes as n
+from robolang.al.keywords import KEYWORDS
 from robolang.al.prelude import (
     CONFIG_WORDS,
     CONSTANTS,
@@ -27,6 +28,7 @@ from robolang.al.prelude import (
     Constant,
     DeviceInfo,
 )
+from robolang.al.syntax_errors import decimal_comma_error
 from robolang.diagnostics import Diagnostic, Severity, error, warning
 from robolang.ir import nodes as ir, types as t
 from robolang.ir.types import dim_text
@@ -151,6 +153,18 @@ def _kind(ty: t.Type) -> str:
     return str(ty)
 
 
+def _a(text: str) -> str:
+    """``text`` with its indefinite article: "a distance SCALAR", "an angle", "an EVENT"."""
+    return ("an " if text[:1].lower() in "aeiou" else "a ") + text
+
+
+def _dim_phrase(dim: Dim | None) -> str:
+    """A dimension with its article for messages: "a distance", "an angle", "a plain number"."""
+    if dim == DIMENSIONLESS:
+        return "a plain number"
+    return _a(dim_text(dim))
+
+
 def _is_scalar(ty: t.Type) -> bool:
     return isinstance(ty, t.ScalarType)
 
@@ -203,6 +217,7 @@ class Checker:
         self.motion_depth = 0
         self.dimensions: dict[str, Dim] = dict(DIMENSION_WORDS)
         self.monitor_uids = itertools.count(1)
+        self._typo_index: dict[str, set[str]] = {}
 
     # ---- diagnostics ------------------------------------------------------------------
     def error(
@@ -268,6 +283,29 @@ class Checker:
             self.error("E209", f"'{ident.name}' is declared twice in the same block", ident.span, notes=notes)
             return
         scope.names[ident.key] = sym
+        if isinstance(sym, VarSym):
+            self._index_name(ident.key)
+
+    def _index_name(self, key: str) -> None:
+        """Remember a variable name for the typo check of later implicit declarations."""
+        for variant in _deletions(key):
+            self._typo_index.setdefault(variant, set()).add(key)
+
+    def _typo_of(self, key: str) -> str | None:
+        """A known variable one edit away from ``key`` (names that differ only in digits excepted).
+
+        A deletion index keeps this O(len) per name; comparing with every variable (difflib)
+        made big programs quadratic.
+        """
+        if len(key) < 4:
+            return None
+        found: set[str] = set()
+        for variant in _deletions(key):
+            found |= self._typo_index.get(variant, set())
+        for other in sorted(found - {key}):
+            if _strip_digits(other) != _strip_digits(key):
+                return other
+        return None
 
     # ---- program ----------------------------------------------------------------------
     def check(self, program: n.Program, files: Sequence[str]) -> CheckResult:
@@ -444,7 +482,7 @@ class Checker:
             _is_scalar(value.type) and _dim_of(value.type) in (None, DIMENSIONLESS)
         ):
             return self.error(
-                "E307", f"an index or bound must be a plain number, not a {_kind(value.type)}", expr.span
+                "E307", f"an index or bound must be a plain number, not {_a(_kind(value.type))}", expr.span
             )
         return value
 
@@ -520,8 +558,15 @@ class Checker:
             if element is not None:
                 self._check_assignable(sym.type.element, value_type, target.span, sym, update=False)
             return element
-        if sym is None or (isinstance(sym, UnitSym) and not self.strict):
-            if isinstance(sym, UnitSym):
+        if sym is None or (_soft(key, sym) and not self.strict):
+            if isinstance(sym, ConstSym):
+                self.warn(
+                    "W203",
+                    f"the new variable '{target.name}' hides the predeclared axis {sym.const.name}",
+                    target.span,
+                    hint=f"from here on '{target.name}' is this variable; the axis is {sym.const.name}",
+                )
+            elif isinstance(sym, UnitSym):
                 self.warn(
                     "W203",
                     f"the new variable '{target.name}' hides the unit {target.name}",
@@ -550,6 +595,10 @@ class Checker:
             )
             self.error("E204", f"'{target.name}' is a device and cannot be assigned", target.span, hint)
             return None
+        if isinstance(sym, ConstSym):
+            what_const = f"the predeclared {_kind(sym.const.type)} {sym.const.name}"
+            self.error("E203", f"cannot assign to '{target.name}': it is {what_const}", target.span)
+            return None
         what = {
             ConstSym: "a predeclared constant",
             UnitSym: "a unit",
@@ -568,30 +617,29 @@ class Checker:
                 hint=f"declare it first, e.g. {self._decl_hint(value_type)} {target.name}",
             )
             return None
-        if _err_t(value_type):
-            return None
         if isinstance(value_type, t.StringType | t.ArrayType | t.EventType):
-            self.error("E305", f"a {_kind(value_type)} cannot be assigned to a variable", target.span)
+            self.error("E305", f"{_a(_kind(value_type))} cannot be assigned to a variable", target.span)
             return None
-        close = difflib.get_close_matches(
-            target.name.lower(),
-            [k for s in self.scopes[1:] for k, v in s.names.items() if isinstance(v, VarSym)],
-            n=1,
-            cutoff=0.8,
-        )
+        close = self._typo_of(target.name.lower())
         if close:
-            self.warn("W202", f"'{target.name}' is a new variable; did you mean '{close[0]}'?", target.span)
+            self.warn("W202", f"'{target.name}' is a new variable; did you mean '{close}'?", target.span)
         scope = self._implicit_scope()
         sym = VarSym(target.name, next(self._uids), value_type, target.span, self._owner(), implicit=True)
         scope.names[target.name.lower()] = sym
         scope.implicit.append(sym)
+        self._index_name(target.name.lower())
         return sym.ref(target.span)
 
     def _decl_hint(self, ty: t.Type) -> str:
-        if isinstance(ty, t.ScalarType | t.VectorType) and ty.dim not in (None, DIMENSIONLESS):
-            word = dim_text(ty.dim).upper().replace(" ", "_")
-            return f"{word} {'SCALAR' if isinstance(ty, t.ScalarType) else 'VECTOR'}"
-        return str(ty).split()[-1] if not _err_t(ty) else "SCALAR"
+        """How to declare a variable of type ``ty`` (``DISTANCE SCALAR``, ``FRAME``, …)."""
+        if isinstance(ty, t.ScalarType | t.VectorType):
+            kind = "SCALAR" if isinstance(ty, t.ScalarType) else "VECTOR"
+            if ty.dim not in (None, DIMENSIONLESS):
+                word = next((w for w, d in self.dimensions.items() if d == ty.dim), None)
+                if word is not None:
+                    return f"{word.upper()} {kind}"
+            return kind
+        return "SCALAR" if _err_t(ty) else str(ty)
 
     def _check_assignable(self, target: t.Type, value: t.Type, span: Span, sym: VarSym, update: bool) -> None:
         if _err_t(target) or _err_t(value):
@@ -603,9 +651,9 @@ class Checker:
             if not ok:
                 self.error(
                     "E301",
-                    f"'{sym.name}' is a {_kind(target)}; the value is a {_kind(value)}",
+                    f"'{sym.name}' is {_a(_kind(target))}; the value is {_a(_kind(value))}",
                     span,
-                    notes=((sym.span, f"'{sym.name}' declared here"),),
+                    notes=_declared_here(sym),
                 )
             elif update and target.dim is None and dim is not None:
                 sym.type = type(target)(dim)
@@ -616,9 +664,9 @@ class Checker:
             return
         self.error(
             "E305",
-            f"cannot assign a {_kind(value)} to '{sym.name}', a {_kind(target)}",
+            f"cannot assign {_a(_kind(value))} to '{sym.name}', {_a(_kind(target))}",
             span,
-            notes=((sym.span, f"'{sym.name}' declared here"),),
+            notes=_declared_here(sym),
         )
 
     def _element(self, sym: VarSym, target: n.Index) -> ir.Element | None:
@@ -658,14 +706,14 @@ class Checker:
                 continue
             if not _is_scalar(part.type):
                 self.error(
-                    "E309", f"the {what} of a FOR must be a scalar, not a {_kind(part.type)}", part.span
+                    "E309", f"the {what} of a FOR must be a scalar, not {_a(_kind(part.type))}", part.span
                 )
                 continue
             ok, dim = _unify(dim, _dim_of(part.type))
             if not ok:
                 self.error(
                     "E301",
-                    f"the {what} of this FOR is a {_kind(part.type)}, the start a {dim_text(dim)} SCALAR",
+                    f"the {what} of this FOR is {_a(_kind(part.type))}, the start {_dim_phrase(dim)} SCALAR",
                     part.span,
                 )
         var = self.assign_target(n.Name(stmt.var.name, stmt.var.span), t.ScalarType(dim), stmt.var.span)
@@ -684,7 +732,7 @@ class Checker:
         ):
             self.error(
                 "E309",
-                f"a CASE selector must be a plain number, not a {_kind(selector.type)}",
+                f"a CASE selector must be a plain number, not {_a(_kind(selector.type))}",
                 stmt.selector.span,
             )
         arms: list[ir.CaseArm] = []
@@ -788,7 +836,7 @@ class Checker:
         if not _err_t(value.type) and not isinstance(value.type, t.EventType):
             return self.error(
                 "E311",
-                f"{what} needs an EVENT, not a {_kind(value.type)}",
+                f"{what} needs an EVENT, not {_a(_kind(value.type))}",
                 expr.span,
                 "declare one: EVENT name",
             )
@@ -829,7 +877,7 @@ class Checker:
         if stmt.value is None:
             if proc.result is not None:
                 self.error(
-                    "E413", f"'{proc.name}' returns a {_kind(proc.result)}: write RETURN(value)", stmt.span
+                    "E413", f"'{proc.name}' returns {_a(_kind(proc.result))}: write RETURN(value)", stmt.span
                 )
             return [ir.Return(None, stmt.span)]
         value = self.expr(stmt.value)
@@ -843,7 +891,7 @@ class Checker:
         elif not _err_t(value.type) and not self._fits(proc.result, value.type):
             self.error(
                 "E305",
-                f"'{proc.name}' returns a {_kind(proc.result)}, not a {_kind(value.type)}",
+                f"'{proc.name}' returns {_a(_kind(proc.result))}, not {_a(_kind(value.type))}",
                 stmt.value.span,
             )
         return [ir.Return(value, stmt.span)]
@@ -894,7 +942,8 @@ class Checker:
             elif not self._fits(ptype, value.type):
                 self.error(
                     "E305",
-                    f"argument '{pname}' of '{sym.name}' must be a {_kind(ptype)}, not a {_kind(value.type)}",
+                    f"argument '{pname}' of '{sym.name}' must be {_a(_kind(ptype))}, "
+                    f"not {_a(_kind(value.type))}",
                     arg.span,
                 )
             out.append(value)
@@ -911,7 +960,8 @@ class Checker:
                 if as_arm:
                     return ir.Device(sym.info.arm, "arm", t.FRAME, expr.span)
                 return ir.Device(sym.info.name, sym.info.kind, sym.info.type, expr.span)
-        self.error("E415", f"{what} needs {' or '.join(kinds)} device such as {hint}", expr.span)
+        devices = " or ".join("an arm" if k == "arm" else "a hand" for k in kinds)
+        self.error("E415", f"{what} needs {devices}, such as {hint}", expr.span)
         return None
 
     def stmt_hand(self, stmt: n.Hand) -> list[ir.Stmt]:
@@ -959,7 +1009,7 @@ class Checker:
         if stmt.at is not None:
             at = self.expr(stmt.at)
             if not _err_t(at.type) and not t.is_pose(at.type):
-                self.error("E304", f"AT needs a TRANS (or FRAME), not a {_kind(at.type)}", stmt.at.span)
+                self.error("E304", f"AT needs a TRANS (or FRAME), not {_a(_kind(at.type))}", stmt.at.span)
         if stmt.mode is None:
             self.warn(
                 "W301",
@@ -1008,7 +1058,7 @@ class Checker:
         if not _err_t(target.type) and not t.is_pose(target.type):
             self.error(
                 "E402",
-                f"a MOVE destination must be a FRAME or TRANS, not a {_kind(target.type)}",
+                f"a MOVE destination must be a FRAME or TRANS, not {_a(_kind(target.type))}",
                 stmt.target.span,
                 hint="a location relative to here is ⊗ + vector, e.g. ⊗ - 1*Z*inches",
             )
@@ -1067,7 +1117,7 @@ class Checker:
         pose = self.expr(point.point)
         if not _err_t(pose.type) and not t.is_pose(pose.type):
             self.error(
-                "E402", f"a VIA point must be a FRAME or TRANS, not a {_kind(pose.type)}", point.point.span
+                "E402", f"a VIA point must be a FRAME or TRANS, not {_a(_kind(pose.type))}", point.point.span
             )
         duration = velocity = None
         items: list[n.Expr] = []
@@ -1099,6 +1149,11 @@ class Checker:
         self, clause: n.With, parts: _MoveParts, seen: dict[str, Span], forces: list[ir.ForceSpec]
     ) -> None:
         first, rest = clause.items[0], clause.items[1:]
+        for left, right in itertools.pairwise(clause.items):
+            comma = _decimal_comma(left, right)
+            if comma is not None:  # WITH DURATION = 1,5*segundos (the seed's decimal comma)
+                self.diagnostics.append(comma)
+                return
         if clause.frame_mode is not None and not (
             isinstance(first, n.Binary)
             and isinstance(first.left, n.Name)
@@ -1166,7 +1221,7 @@ class Checker:
         elif word == "FORCE_FRAME":
             frame = self.expr(value_node)
             if not _err_t(frame.type) and not t.is_pose(frame.type):
-                self.error("E304", f"FORCE_FRAME needs a FRAME, not a {_kind(frame.type)}", value_node.span)
+                self.error("E304", f"FORCE_FRAME needs a FRAME, not {_a(_kind(frame.type))}", value_node.span)
             parts.force_frame = frame
             mode = "world"
             if clause.frame_mode is not None:
@@ -1235,7 +1290,7 @@ class Checker:
                 return ir.Deproach(value, "direction", node.span)
         self.error(
             "E302",
-            f"{word} needs a distance VECTOR, a direction, or a FRAME, not a {_kind(ty)}",
+            f"{word} needs a distance VECTOR, a direction, or a FRAME, not {_a(_kind(ty))}",
             node.span,
             hint="e.g. 3*zhat*inches, or Z WRT feeder for a direction (3 inches)",
         )
@@ -1246,7 +1301,7 @@ class Checker:
         if not _err_t(axis.type) and not isinstance(axis.type, t.VectorType):
             return self.error(
                 "E302",
-                f"{what}(axis) needs a VECTOR axis such as Z or xhat, not a {_kind(axis.type)}",
+                f"{what}(axis) needs a VECTOR axis such as Z or xhat, not {_a(_kind(axis.type))}",
                 node.span,
             )
         return axis
@@ -1259,7 +1314,7 @@ class Checker:
         ):
             return self.error(
                 "E306",
-                f"the condition of {what} must be a comparison or a truth value, not a {_kind(value.type)}",
+                f"the condition of {what} must be a comparison or a truth value, not {_a(_kind(value.type))}",
                 node.span,
             )
         return value
@@ -1270,11 +1325,13 @@ class Checker:
         if _err_t(ty):
             return value
         if not isinstance(ty, t.ScalarType):
-            return self.error("E302", f"{what} needs a {dim_text(dim)} SCALAR, not a {_kind(ty)}", node.span)
+            return self.error(
+                "E302", f"{what} needs {_dim_phrase(dim)} SCALAR, not {_a(_kind(ty))}", node.span
+            )
         if not _unify(ty.dim, dim)[0]:
             hint = _UNIT_HINT if ty.dim == DIMENSIONLESS else None
             return self.error(
-                "E301", f"{what} needs a {dim_text(dim)}, not a {dim_text(ty.dim)}", node.span, hint
+                "E301", f"{what} needs {_dim_phrase(dim)}, not {_dim_phrase(ty.dim)}", node.span, hint
             )
         return value
 
@@ -1316,13 +1373,34 @@ class Checker:
         raise AssertionError(f"unknown expression node {node!r}")
 
     def _unknown(self, name: str, span: Span, what: str) -> ir.Const:
-        hint = self._did_you_mean(name, self._visible_names())
-        return self.error(
-            "E202",
-            f"unknown {what} '{name}'" if what != "name" else f"unknown name '{name}'",
-            span,
-            hint or "declare it, or assign it first",
-        )
+        """E202 with a "did you mean" among the names that could stand there."""
+        if what == "procedure":  # a call statement: procedures and the statements written like calls
+            words = [k for sc in self.scopes for k, v in sc.names.items() if isinstance(v, ProcSym)]
+            words += ["PRINT", "PROMPT", "ABORT"]
+            default = f"declare it: PROCEDURE {name}(…); …"
+        elif what == "name":  # a misspelt keyword only when no name is close
+            words = self._visible_names()
+            if self._did_you_mean(name, words) is None:
+                words = list(KEYWORDS)
+            default = "declare it, or assign it first"
+        else:
+            kind = what.upper()
+            words = [
+                k
+                for sc in self.scopes
+                for k, v in sc.names.items()
+                if isinstance(v, VarSym) and (what != "array" or isinstance(v.type, t.ArrayType))
+            ]
+            default = (
+                f"declare it, e.g. {kind} {name}"
+                if what != "array"
+                else f"declare it: SCALAR ARRAY {name}[1:n]"
+            )
+        hint = self._did_you_mean(name, words)
+        if hint:
+            for k in (*KEYWORDS, "PRINT", "PROMPT", "ABORT"):  # keywords in capitals: did you mean 'PRINT'?
+                hint = hint.replace(f"'{k.lower()}'", f"'{k}'")
+        return self.error("E202", f"unknown {what} '{name}'", span, hint or default)
 
     def name(self, node: n.Name) -> ir.Expr:
         sym = self.lookup(node.name.lower())
@@ -1338,7 +1416,7 @@ class Checker:
         if isinstance(sym, DeviceSym):
             return ir.Device(sym.info.name, sym.info.kind, sym.info.type, node.span)
         if isinstance(sym, UnitSym):
-            return ir.Const(sym.scale, t.ScalarType(sym.dim), sym.name, node.span)
+            return ir.Const(sym.scale, t.ScalarType(sym.dim), node.name, node.span)
         if isinstance(sym, ProcSym):
             if sym.params:
                 return self.error("E313", f"'{sym.name}' needs arguments: {sym.name}(…)", node.span)
@@ -1355,7 +1433,7 @@ class Checker:
         if node.op == "NOT":
             if _is_scalar(ty) and _dim_of(ty) in (None, DIMENSIONLESS):
                 return ir.Apply("not", (operand,), t.TRUTH, node.span)
-            return self.error("E306", f"NOT needs a truth value, not a {_kind(ty)}", node.span)
+            return self.error("E306", f"NOT needs a truth value, not {_a(_kind(ty))}", node.span)
         if node.op == "+":
             if isinstance(ty, t.ScalarType | t.VectorType):
                 return operand
@@ -1367,7 +1445,7 @@ class Checker:
             return ir.Apply("neg_v", (operand,), ty, node.span)
         return self.error(
             "E303",
-            f"cannot negate a {_kind(ty)}",
+            f"cannot negate {_a(_kind(ty))}",
             node.span,
             hint="INV(…) inverts a ROT, FRAME or TRANS" if not isinstance(ty, t.StringType) else None,
         )
@@ -1383,7 +1461,9 @@ class Checker:
             return ir.Apply("norm", (operand,), t.ScalarType(ty.dim), node.span)
         if isinstance(ty, t.RotType):
             return ir.Apply("rot_angle", (operand,), t.ScalarType(ANGLE), node.span)
-        return self.error("E303", f"|…| takes a scalar, a vector or a rotation, not a {_kind(ty)}", node.span)
+        return self.error(
+            "E303", f"|…| takes a scalar, a vector or a rotation, not {_a(_kind(ty))}", node.span
+        )
 
     def binary(self, node: n.Binary) -> ir.Expr:
         op = node.op
@@ -1398,26 +1478,18 @@ class Checker:
             return ir.Const(0.0, t.ERROR, "", node.span)
         result = self._binary_type(op, left, right, node)
         if result is None:
-            verb = {
-                "+": "add",
-                "-": "subtract",
-                "*": "multiply",
-                "/": "divide",
-                ".": "take the dot product of",
-                "WRT": "express",
-                "->": "relate",
-                "^": "raise",
-            }.get(op, "compare")
-            joiner = {"WRT": " with respect to ", "->": " to ", "^": " to the power of ", "-": " and "}.get(
-                op, " and "
-            )
-            if op == "-":
-                text = f"cannot subtract a {_kind(b)} from a {_kind(a)}"
-            else:
-                text = f"cannot {verb} a {_kind(a)}{joiner}a {_kind(b)}"
-            return self.error(
-                "E303" if not _same_family(a, b) else "E301", text, node.op_span, hint=_binary_hint(op, a, b)
-            )
+            x, y = _a(_kind(a)), _a(_kind(b))
+            text = {
+                "+": f"cannot add {x} and {y}",
+                "-": f"cannot subtract {y} from {x}",
+                "*": f"cannot multiply {x} by {y}",
+                "/": f"cannot divide {x} by {y}",
+                ".": f"cannot take the dot product of {x} and {y}",
+                "WRT": f"cannot express {x} with respect to {y}",
+                "->": f"cannot relate {x} to {y} with →",
+                "^": f"cannot raise {x} to the power of {y}",
+            }.get(op, f"cannot compare {x} with {y} using '{op}'")
+            return self.error("E303", text, node.op_span, hint=_binary_hint(op, a, b))
         return result
 
     def _binary_type(self, op: str, left: ir.Expr, right: ir.Expr, node: n.Binary) -> ir.Expr | None:
@@ -1435,7 +1507,7 @@ class Checker:
                 if not ok:
                     self.error(
                         "E301",
-                        f"cannot compare a {dim_text(da)} with a {dim_text(db)}",
+                        f"cannot compare {_dim_phrase(da)} with {_dim_phrase(db)}",
                         node.op_span,
                         hint=_UNIT_HINT if DIMENSIONLESS in (da, db) else None,
                     )
@@ -1445,10 +1517,14 @@ class Checker:
             if (sa and sb) or (va and vb):
                 ok, dim = _unify(da, db)
                 if not ok:
-                    verb = "add" if op == "+" else "subtract"
+                    text = (
+                        f"cannot add {_dim_phrase(da)} and {_dim_phrase(db)}"
+                        if op == "+"
+                        else f"cannot subtract {_dim_phrase(db)} from {_dim_phrase(da)}"
+                    )
                     self.error(
                         "E301",
-                        f"cannot {verb} a {dim_text(da)} and a {dim_text(db)}",
+                        text,
                         node.op_span,
                         hint=_UNIT_HINT if DIMENSIONLESS in (da, db) else None,
                     )
@@ -1460,7 +1536,7 @@ class Checker:
                 if vec_dim not in (None, LENGTH):
                     self.error(
                         "E301",
-                        f"a frame moves by a distance vector, not a {dim_text(vec_dim)} vector",
+                        f"a frame moves by a distance vector, not {_a(dim_text(vec_dim))} vector",
                         node.op_span,
                         hint="multiply the vector by a length unit, e.g. 2*Z*inches",
                     )
@@ -1488,7 +1564,7 @@ class Checker:
                 if db not in (None, LENGTH):
                     self.error(
                         "E301",
-                        f"a FRAME or TRANS maps points (distance vectors), not a {dim_text(db)} vector",
+                        f"a FRAME or TRANS maps points (distance vectors), not {_a(dim_text(db))} vector",
                         node.op_span,
                         hint="to rotate a direction use v WRT frame",
                     )
@@ -1518,7 +1594,7 @@ class Checker:
             if sa and sb:
                 if db not in (None, DIMENSIONLESS):
                     self.error(
-                        "E301", f"an exponent must be a plain number, not a {dim_text(db)}", node.op_span
+                        "E301", f"an exponent must be a plain number, not {_dim_phrase(db)}", node.op_span
                     )
                     return ir.Apply("pow", args, t.ERROR, span)
                 if da in (None, DIMENSIONLESS):
@@ -1527,7 +1603,7 @@ class Checker:
                 if k is None or not (2 * k).is_integer():
                     self.error(
                         "E301",
-                        f"a {dim_text(da)} can only be raised to a constant whole or half power",
+                        f"{_dim_phrase(da)} can only be raised to a constant whole or half power",
                         node.op_span,
                     )
                     return ir.Apply("pow", args, t.ERROR, span)
@@ -1580,7 +1656,7 @@ class Checker:
         def bad(i: int, want: str) -> ir.Const:
             return self.error(
                 "E302",
-                f"argument {i + 1} of {name} must be {want}, not a {_kind(args[i].type)}",
+                f"argument {i + 1} of {name} must be {want}, not {_a(_kind(args[i].type))}",
                 node.args[i].span,
                 hint=sig,
             )
@@ -1599,7 +1675,7 @@ class Checker:
                     return self.error(
                         "E301",
                         f"the components of a VECTOR must share one dimension; component "
-                        f"{i + 1} is a {dim_text(ty.dim)}",
+                        f"{i + 1} is {_dim_phrase(ty.dim)}",
                         node.args[i].span,
                         hint="write VECTOR(x, y, z)*inches to give all three a unit",
                     )
@@ -1694,7 +1770,7 @@ class Checker:
                     else None
                 )
                 return self.error(
-                    "E301", f"{name} takes an angle, not a {dim_text(dims[0])}", node.args[0].span, hint
+                    "E301", f"{name} takes an angle, not {_dim_phrase(dims[0])}", node.args[0].span, hint
                 )
             return ir.Apply(name.lower(), tup, t.TRUTH, span)
         if name in ("ASIN", "ACOS", "EXP", "LOG", "INT"):
@@ -1702,7 +1778,7 @@ class Checker:
                 return ir.Const(0.0, t.ERROR, "", span)
             if dims[0] not in (None, DIMENSIONLESS):
                 return self.error(
-                    "E301", f"{name} takes a plain number, not a {dim_text(dims[0])}", node.args[0].span
+                    "E301", f"{name} takes a plain number, not {_dim_phrase(dims[0])}", node.args[0].span
                 )
             result = t.ScalarType(ANGLE) if name in ("ASIN", "ACOS") else t.TRUTH
             return ir.Apply(name.lower(), tup, result, span)
@@ -1734,11 +1810,50 @@ class Checker:
                     return self.error(
                         "E301",
                         f"the arguments of {name} must share one dimension; argument {i + 1}"
-                        f" is a {dim_text(d)}",
+                        f" is {_dim_phrase(d)}",
                         node.args[i].span,
                     )
             return ir.Apply(name.lower(), tup, t.ScalarType(dim), span)
         raise AssertionError(f"built-in {name} has no checker")
+
+
+def _leaf(expr: n.Expr, side: str) -> n.Expr:
+    while isinstance(expr, n.Binary):
+        expr = expr.left if side == "left" else expr.right
+    return expr
+
+
+def _decimal_comma(left: n.Expr, right: n.Expr) -> Diagnostic | None:
+    """E102 when two items of a list are ``digits,digits`` with nothing between (``1,5``)."""
+    a, b = _leaf(left, "right"), _leaf(right, "left")
+    if not (isinstance(a, n.Number) and isinstance(b, n.Number) and a.text.isdigit() and b.text.isdigit()):
+        return None
+    if a.span.end_line != b.span.line or b.span.column != a.span.end_column + 1:
+        return None
+    return decimal_comma_error(a.span.file, a.span.line, a.span.column, a.text, b.text)
+
+
+def _declared_here(sym: VarSym) -> tuple[tuple[Span, str], ...]:
+    """A "declared here" note, except for predeclared variables (they have no source line)."""
+    if sym.span.file == "<prelude>":
+        return ()
+    return ((sym.span, f"'{sym.name}' declared here"),)
+
+
+def _deletions(word: str) -> set[str]:
+    """``word`` and every string made by deleting one of its characters."""
+    return {word} | {word[:i] + word[i + 1 :] for i in range(len(word))}
+
+
+def _strip_digits(word: str) -> str:
+    return "".join(c for c in word if not c.isdigit())
+
+
+def _soft(key: str, sym: Symbol) -> bool:
+    """Predeclared names an implicit variable may hide (with a warning): units and X/Y/Z."""
+    if isinstance(sym, UnitSym):
+        return True
+    return isinstance(sym, ConstSym) and key in ("x", "y", "z")
 
 
 def _split_and(expr: n.Expr) -> list[n.Expr]:

@@ -7,6 +7,7 @@ file required twice is included once.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -55,56 +56,39 @@ class _Loader:
         if source.path is not None:
             self.stack.append(source.path.resolve())
         base = source.path.parent if source.path is not None else Path.cwd()
-        body = self._splice(program.body, base, top=True)
+        body = self._splice(program.body, base, level=0)
         if source.path is not None:
             self.stack.pop()
         return n.Program(program.file, body, program.span)
 
-    def _splice(self, body: tuple[n.Stmt, ...], base: Path, top: bool) -> tuple[n.Stmt, ...]:
+    def _splice(self, body: tuple[n.Stmt, ...], base: Path, level: int) -> tuple[n.Stmt, ...]:
+        """Replace REQUIREs at ``level`` 0 (the file) or 1 (its outermost block) by the files."""
         out: list[n.Stmt] = []
         for stmt in body:
             if isinstance(stmt, n.Require):
-                if not top:
-                    self.result.diagnostics.append(
-                        error(
-                            "E502",
-                            "REQUIRE must be at the top level of a file or of its outermost block",
-                            stmt.span,
-                        )
-                    )
-                    continue
                 included = self._include(stmt, base)
                 if included is not None:
                     out.append(included)
-            elif isinstance(stmt, n.Block) and top:
-                out.append(
-                    n.Block(
-                        self._splice(stmt.body, base, top=False),
-                        stmt.name,
-                        stmt.end_name,
-                        stmt.span,
-                        stmt.end_span,
-                    )
-                )
+            elif isinstance(stmt, n.Block) and level == 0:
+                inner = self._splice(stmt.body, base, level=1)
+                out.append(n.Block(inner, stmt.name, stmt.end_name, stmt.span, stmt.end_span))
             else:
                 self._reject_nested(stmt)
                 out.append(stmt)
         return tuple(out)
 
-    def _reject_nested(self, stmt: n.Stmt) -> None:
-        # A REQUIRE deeper inside (IF, loops, nested blocks) is not an include point.
-        if isinstance(stmt, n.Block):
-            for s in stmt.body:
-                if isinstance(s, n.Require):
-                    self.result.diagnostics.append(
-                        error(
-                            "E502",
-                            "REQUIRE must be at the top level of a file or of its outermost block",
-                            s.span,
-                        )
-                    )
-                else:
-                    self._reject_nested(s)
+    def _reject_nested(self, node: object) -> None:
+        """Report every REQUIRE inside ``node`` (IF, loops, procedures, inner blocks …)."""
+        if isinstance(node, n.Require):
+            self.result.diagnostics.append(error("E502", _NOT_TOP_LEVEL, node.span))
+            return
+        if isinstance(node, tuple):
+            for item in node:
+                self._reject_nested(item)
+        elif dataclasses.is_dataclass(node) and not isinstance(node, type):
+            for f in dataclasses.fields(node):
+                if f.name != "span":
+                    self._reject_nested(getattr(node, f.name))
 
     def _include(self, stmt: n.Require, base: Path) -> n.Included | None:
         target = (base / stmt.path).resolve()
@@ -148,6 +132,9 @@ class _Loader:
         if program is None:
             return None
         return n.Included(source.name, program.body, stmt.span)
+
+
+_NOT_TOP_LEVEL = "REQUIRE must be at the top level of a file or of its outermost block"
 
 
 def _display_name(path: Path) -> str:

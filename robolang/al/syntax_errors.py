@@ -8,13 +8,15 @@ gets its own label. Unmatched errors fall back to "unexpected X; expected …".
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import functools
 import re
 
 from lark import Lark, Token
-from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
+from robolang.al.keywords import KEYWORDS
 from robolang.diagnostics import Diagnostic, error
 from robolang.source import SourceFile, Span
 
@@ -102,9 +104,35 @@ CATALOGUE: dict[str, tuple[str, str | None, tuple[str, ...]]] = {
         "write DO statements UNTIL condition",
         ("DO x <- 1", "DO x <- 1;", "BEGIN DO x <- 1 END"),
     ),
-    "E127": ("a declaration needs a name", None, ("SCALAR;", "FRAME", "DISTANCE SCALAR ;")),
+    "E127": (
+        "a declaration needs a name",
+        None,
+        (
+            "SCALAR;",
+            "FRAME",
+            "DISTANCE SCALAR ;",
+            "VECTOR;",
+            "ROT;",
+            "FRAME;",
+            "TRANS;",
+            "EVENT;",
+            "SCALAR",
+            "VECTOR",
+            "ROT",
+            "TRANS",
+            "EVENT",
+            "DISTANCE VECTOR;",
+            "SCALAR a,;",
+            "EVENT a,;",
+        ),
+    ),
     "E128": ("missing ']'", None, ("x <- a[1", "SCALAR ARRAY a[1:3;")),
     "E129": ("unclosed '|' (magnitude bars)", None, ("x <- |v", "x <- |v + w;")),
+    "E134": (
+        "a name alone is not a statement",
+        "assign it (x ← value) or call a procedure (p(…))",
+        ("a", "a;", "BEGIN a END", "x1 <- 1; grasp; x1 <- 2"),
+    ),
     "E130": ("OPEN and CLOSE need a hand, e.g. OPEN bhand TO 2*inches", None, ("OPEN;", "CLOSE TO 1*inches")),
 }
 
@@ -144,16 +172,58 @@ def _point(source: SourceFile, line: int, column: int, length: int = 1) -> Span:
 
 
 def _keyword_hint(word: str) -> str | None:
-    from robolang.al.parser import KEYWORDS
-
     if word.upper() in KEYWORDS:
         return None
     close = difflib.get_close_matches(word.upper(), sorted(KEYWORDS), n=1, cutoff=0.75)
     return f"did you mean {close[0]}?" if close else None
 
 
+_EXPR_PREFIX = "__e ← "
+
+
 def explain(exc: UnexpectedInput, source: SourceFile, parser: Lark, start: str) -> Diagnostic:
-    """One Diagnostic for a Lark syntax error."""
+    """One Diagnostic for a Lark syntax error (``start`` is the rule that was parsed)."""
+    if start == "expr":
+        # The REPL parses lone expressions; they are explained as the same mistake inside an
+        # assignment, so both get the catalogue's labels.
+        wrapped = SourceFile(source.name, _EXPR_PREFIX + source.text, source.path)
+        try:
+            parser.parse(wrapped.text, start="start")
+        except UnexpectedInput as inner:
+            d = _explain_program(inner, wrapped, parser)
+            return dataclasses.replace(d, span=_unshift(d.span, len(_EXPR_PREFIX)))
+        return error("E100", "not an expression", source.end_span())
+    if start == "stmt":
+        try:
+            parser.parse(source.text, start="start")
+        except UnexpectedInput as inner:
+            return _explain_program(inner, source, parser)
+        return error(
+            "E133",
+            "one statement expected, but this is several",
+            _point(source, *_where(exc)),
+            hint="enter one statement at a time, or wrap them in BEGIN … END",
+        )
+    return _explain_program(exc, source, parser)
+
+
+def _where(exc: UnexpectedInput) -> tuple[int, int]:
+    return (getattr(exc, "line", 1) or 1, getattr(exc, "column", 1) or 1)
+
+
+def _unshift(span: Span, by: int) -> Span:
+    if span.line != 1:
+        return span
+    return Span(
+        span.file,
+        1,
+        max(span.column - by, 1),
+        span.end_line,
+        max(span.end_column - by, 1) if span.end_line == 1 else span.end_column,
+    )
+
+
+def _explain_program(exc: UnexpectedInput, source: SourceFile, parser: Lark) -> Diagnostic:
     if isinstance(exc, UnexpectedCharacters):
         pos = exc.pos_in_stream or 0
         ch = source.text[pos] if pos < len(source.text) else "?"
@@ -161,58 +231,65 @@ def explain(exc: UnexpectedInput, source: SourceFile, parser: Lark, start: str) 
         if ch == "'":
             return error("E103", "strings use double quotes", span, hint='write "text"')
         return error("E103", f"unexpected character {ch!r}", span)
-    if isinstance(exc, UnexpectedToken):
-        tok = exc.token
-        at_end = tok.type == "$END"
-        if at_end:
-            span = source.end_span()
-        else:
-            span = _point(source, tok.line or 1, tok.column or 1, len(tok.value))
-        # The seed's decimal comma: 2,5 * pulgadas.
-        if tok.type == "COMMA" and tok.start_pos is not None:
-            before = re.search(r"(\d+)$", source.text[: tok.start_pos])
-            after = re.match(r"(\d+)", source.text[tok.start_pos + 1 :])
-            if before and after:
-                value = f"{before.group(1)}.{after.group(1)}"
-                written = f"{before.group(1)},{after.group(1)}"
-                span = _point(source, *_line_col(source, before.start(1)), len(written))
-                return error(
-                    "E102",
-                    f"'{written}' is not a number: AL writes decimals with a point",
-                    span,
-                    hint=f"write {value}",
-                )
-        label = _match_catalogue(exc, parser, start)
-        hint: str | None = None
-        word_hint = None
-        if tok.type == "NAME":
-            word_hint = _keyword_hint(tok.value)
-        if word_hint is None and tok.start_pos is not None:
-            prev = re.search(r"([^\W\d]\w*)\s*$", source.text[: tok.start_pos])
-            if prev:
-                word_hint = _keyword_hint(prev.group(1))
-                if word_hint:
-                    span = _point(source, *_line_col(source, prev.start(1)), len(prev.group(1)))
-                    return error("E131", f"{prev.group(1)!r} is not a keyword of AL", span, hint=word_hint)
-        if label in _REFINE:
-            label = _refine(exc, label)
-        if label is not None:
-            message, hint, _ = CATALOGUE[label]
-            if word_hint:
-                hint = word_hint
-            return error(label, message, span, hint=hint)
-        acceptable = set(exc.accepts or exc.expected)
-        if "SEMICOLON" in acceptable and tok.type in _STATEMENT_STARTS:
-            message, hint, _ = CATALOGUE["E110"]
-            return error("E110", message, span, hint=hint)
-        expected = sorted({_readable(t) for t in acceptable if t != "CONT_SEMI"})
-        found = "the end of the file" if at_end else repr(tok.value)
-        if len(expected) > 6:
-            return error("E100", f"unexpected {found} here", span, hint=word_hint)
-        return error("E100", f"unexpected {found}; expected {', '.join(expected)}", span, hint=word_hint)
-    if isinstance(exc, UnexpectedEOF):
+    if not isinstance(exc, UnexpectedToken):
         return error("E100", "unexpected end of the file", source.end_span())
-    return error("E100", str(exc).splitlines()[0], source.end_span())
+    tok = exc.token
+    at_end = tok.type == "$END"
+    span = source.end_span() if at_end else _point(source, tok.line or 1, tok.column or 1, len(tok.value))
+    comma = _decimal_comma(source, tok.start_pos) if tok.type == "COMMA" else None
+    if comma is not None:
+        return comma
+    acceptable = set(exc.accepts or exc.expected)
+    # A misspelt keyword: the word before the error is close to a keyword (MOOVE barm …) or
+    # the unexpected word is (MOVE barm TOO …).
+    word_hint = _keyword_hint(tok.value) if tok.type == "NAME" else None
+    if word_hint is None and tok.start_pos is not None:
+        prev = re.search(r"([^\W\d]\w*)\s*$", source.text[: tok.start_pos])
+        if prev and (hint := _keyword_hint(prev.group(1))):
+            where = _point(source, *_line_col(source, prev.start(1)), len(prev.group(1)))
+            return error("E131", f"{prev.group(1)!r} is not a keyword of AL", where, hint=hint)
+    label = _match_catalogue(exc, parser)
+    if label is None or label in _REFINE:
+        label = _refine(exc, acceptable) or label
+    if label is None and "NAME" in acceptable and tok.type in KEYWORDS:
+        label = "E124"
+    if label is None and "SEMICOLON" in acceptable and tok.type in _STATEMENT_STARTS:
+        label = "E110"
+    if label is not None:
+        message, hint, _ = CATALOGUE[label]
+        if label == "E124" and tok.type in KEYWORDS:
+            hint = f"'{tok.value}' is reserved; choose another name"
+        return error(label, message, span, hint=word_hint or hint)
+    expected = sorted({_readable(t) for t in acceptable if t not in ("CONT_SEMI", "SEMI_DO")})
+    found = "the end of the file" if at_end else repr(tok.value)
+    if len(expected) > 6:
+        return error("E100", f"unexpected {found} here", span, hint=word_hint)
+    return error("E100", f"unexpected {found}; expected {', '.join(expected)}", span, hint=word_hint)
+
+
+def _decimal_comma(source: SourceFile, pos: int | None) -> Diagnostic | None:
+    """The seed's decimal comma (``2,5 * pulgadas``) where a comma cannot stand."""
+    if pos is None:
+        return None
+    before = re.search(r"(?<![\w.])(\d+)$", source.text[:pos])
+    after = re.match(r"(\d+)", source.text[pos + 1 :])
+    if not (before and after):
+        return None
+    return decimal_comma_error(
+        source.name, *_line_col(source, before.start(1)), before.group(1), after.group(1)
+    )
+
+
+def decimal_comma_error(file: str, line: int, column: int, whole: str, fraction: str) -> Diagnostic:
+    """E102 for ``whole,fraction`` written at ``line:column`` (also used by the checker)."""
+    written = f"{whole},{fraction}"
+    span = Span(file, line, column, line, column + len(written))
+    return error(
+        "E102",
+        f"'{written}' is not a number: AL writes decimals with a point",
+        span,
+        hint=f"write {whole}.{fraction}",
+    )
 
 
 _STATEMENT_STARTS = frozenset(
@@ -220,18 +297,31 @@ _STATEMENT_STARTS = frozenset(
     "ABORT STOP PRINT PROMPT ENABLE DISABLE RETURN REQUIRE SCALAR VECTOR ROT FRAME TRANS EVENT "
     "DIMENSION PROCEDURE".split()
 )
-# Labels whose LALR state is shared by several statements ("expression, then TO expected"):
-# the nearest statement keyword on the parser's value stack decides.
-_REFINE = {"E111", "E122"}
-_BY_KEYWORD = {"MOVE": "E111", "AFFIX": "E122"}
+# Labels of the form "statement X needs keyword K after an expression". LALR shares the states
+# of an expression in progress between all statements, so the example that matched (if any) may
+# belong to another statement: the nearest statement keyword on the parser's value stack, and
+# the keyword it still needs, decide.
+_NEEDS = {
+    "MOVE": ("TO", "E111"),
+    "AFFIX": ("TO", "E122"),
+    "UNFIX": ("FROM", "E123"),
+    "IF": ("THEN", "E112"),
+    "WHILE": ("DO", "E119"),
+    "FOR": (None, "E118"),
+    "ON": ("DO", "E120"),
+}
+_REFINE = frozenset(code for _, code in _NEEDS.values())
 
 
-def _refine(exc: UnexpectedToken, label: str) -> str:
+def _refine(exc: UnexpectedToken, acceptable: set[str]) -> str | None:
     stack = getattr(exc.state, "value_stack", None) or []
     for value in reversed(stack):
-        if isinstance(value, Token) and value.type in _BY_KEYWORD:
-            return _BY_KEYWORD[value.type]
-    return label
+        if isinstance(value, Token) and value.type in _NEEDS:
+            needed, code = _NEEDS[value.type]
+            if needed is None or needed in acceptable:
+                return code
+            return None
+    return None
 
 
 def _line_col(source: SourceFile, offset: int) -> tuple[int, int]:
@@ -240,13 +330,13 @@ def _line_col(source: SourceFile, offset: int) -> tuple[int, int]:
 
 
 @functools.lru_cache(maxsize=4)
-def _signatures(parser: Lark, start: str) -> tuple[tuple[str, object, frozenset[str], str], ...]:
+def _signatures(parser: Lark) -> tuple[tuple[str, object, frozenset[str], str], ...]:
     """Where each catalogue example fails: (code, LALR state, acceptable terminals, token type)."""
     out = []
     for code, (_, _, examples) in CATALOGUE.items():
         for text in examples:
             try:
-                parser.parse(text, start=start)
+                parser.parse(text, start="start")
             except UnexpectedToken as ut:
                 if ut.state is not None:
                     out.append((code, ut.state.position, frozenset(ut.accepts or ut.expected), ut.token.type))
@@ -255,7 +345,11 @@ def _signatures(parser: Lark, start: str) -> tuple[tuple[str, object, frozenset[
     return tuple(out)
 
 
-def _match_catalogue(exc: UnexpectedInput, parser: Lark, start: str) -> str | None:
+#: Labels that describe the unexpected token itself: they only match on the same token type.
+_STRICT = frozenset({"E113", "E114", "E124", "E134"})
+
+
+def _match_catalogue(exc: UnexpectedInput, parser: Lark) -> str | None:
     """The catalogue label whose examples fail in the same parser state.
 
     This is Lark's ``match_examples`` reimplemented: Lark's also compares stack depths, which
@@ -267,10 +361,11 @@ def _match_catalogue(exc: UnexpectedInput, parser: Lark, start: str) -> str | No
     position = exc.state.position
     accepts = frozenset(exc.accepts or exc.expected)
     fallback = None
-    for code, state, ex_accepts, token_type in _signatures(parser, start):
+    for code, state, ex_accepts, token_type in _signatures(parser):
         if state != position or ex_accepts != accepts:
             continue
         if token_type == exc.token.type:
             return code
-        fallback = fallback or code
+        if code not in _STRICT:
+            fallback = fallback or code
     return fallback

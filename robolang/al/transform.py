@@ -11,10 +11,11 @@ from collections.abc import Sequence
 from typing import Any
 
 from lark import Token, Transformer, Tree, v_args
+from lark.exceptions import VisitError
 from lark.tree import Meta
 
 from robolang.al import nodes as n
-from robolang.diagnostics import Diagnostic, warning
+from robolang.diagnostics import Diagnostic, RobolangError, error, warning
 from robolang.source import SourceFile, Span
 
 _KEYWORD_TYPES = frozenset({"SCALAR", "VECTOR", "ROT", "FRAME", "TRANS", "EVENT"})
@@ -240,7 +241,7 @@ class AlTransformer(Transformer[Token, Any]):
     @v_args(meta=True)
     def on_clause(self, meta: Meta, children: list[Any]) -> n.OnClause:
         cond, action = _nodes(children)
-        semi = [t for t in _tokens(children) if t.type == "CONT_SEMI"]
+        semi = [t for t in _tokens(children) if t.type == "SEMI_DO"]
         do_cont = self._continued(semi[0], "the DO of an ON clause") if semi else None
         return n.OnClause(cond, action, self._span(meta), do_continued=do_cont)
 
@@ -248,7 +249,7 @@ class AlTransformer(Transformer[Token, Any]):
     def monitor(self, meta: Meta, children: list[Any]) -> n.Monitor:
         toks = _tokens(children)
         cond, action = _nodes(children)
-        semi = [t for t in toks if t.type == "CONT_SEMI"]
+        semi = [t for t in toks if t.type == "SEMI_DO"]
         do_cont = self._continued(semi[0], "the DO of an ON clause") if semi else None
         deferred = any(t.type == "DEFER" for t in toks)
         return n.Monitor(cond, action, deferred, self._span(meta), do_continued=do_cont)
@@ -447,24 +448,103 @@ class AlTransformer(Transformer[Token, Any]):
     def magnitude(self, meta: Meta, children: list[Any]) -> n.Magnitude:
         return n.Magnitude(_nodes(children)[0], self._span(meta))
 
-    @v_args(meta=True)
-    def neg(self, meta: Meta, children: list[Any]) -> n.Unary:
-        return n.Unary("-", children[-1], self._span(meta))
+    # Operators arrive as a flat sequence (see the grammar) and are grouped here by precedence
+    # climbing over the terms and operator tokens.
+    def flat(self, children: list[Any]) -> n.Expr:
+        stream: list[tuple[str, Any]] = []
+        for c in children:
+            if isinstance(c, _Prefixed):
+                stream.extend(("pre", t) for t in c.ops)
+                stream.append(("atom", c.operand))
+            elif isinstance(c, Token):
+                stream.append(("bin", c))
+            else:
+                stream.append(("atom", c))
+        return _Climber(self, stream).run()
 
-    @v_args(meta=True)
-    def pos(self, meta: Meta, children: list[Any]) -> n.Unary:
-        return n.Unary("+", children[-1], self._span(meta))
+    def prefixed(self, children: list[Any]) -> _Prefixed:
+        return _Prefixed(tuple(children[:-1]), children[-1])
 
-    @v_args(meta=True)
-    def not_op(self, meta: Meta, children: list[Any]) -> n.Unary:
-        return n.Unary("NOT", children[-1], self._span(meta))
+    def prefixed_alone(self, children: list[Any]) -> n.Expr:
+        stream: list[tuple[str, Any]] = [("pre", t) for t in children[:-1]]
+        stream.append(("atom", children[-1]))
+        return _Climber(self, stream).run()
 
-    @v_args(meta=True)
-    def _binary(self, meta: Meta, children: list[Any]) -> n.Binary:
-        left, op, right = children
-        return n.Binary(_op(op), left, right, self._span(meta), self._tok(op))
+    def paren(self, children: list[Any]) -> n.Expr:
+        inner: n.Expr = children[0]
+        return inner
 
-    binary = relation = and_op = or_op = power = _binary
+
+@dataclasses.dataclass(frozen=True)
+class _Prefixed:
+    """Prefix operators in front of a primary, before precedence climbing."""
+
+    ops: tuple[Token, ...]
+    operand: n.Expr
+
+
+_RELATION_OPS = frozenset({"=", "<>", "<", ">", "<=", ">="})
+#: infix operator → (left binding power, right binding power); higher binds tighter.
+_INFIX = {
+    "OR": (1, 2),
+    "AND": (2, 3),
+    **dict.fromkeys(_RELATION_OPS, (4, 5)),
+    "+": (5, 6),
+    "-": (5, 6),
+    "*": (6, 7),
+    "/": (6, 7),
+    ".": (6, 7),
+    "WRT": (6, 7),
+    "->": (6, 7),
+    "^": (8, 8),  # right-associative
+}
+_PREFIX = {"NOT": 3, "-": 7, "+": 7}
+
+
+class _Climber:
+    """Precedence climbing (Pratt) over ("pre" | "bin", Token) and ("atom", node) items."""
+
+    def __init__(self, owner: AlTransformer, stream: list[tuple[str, Any]]) -> None:
+        self.owner = owner
+        self.stream = stream
+        self.pos = 0
+
+    def run(self) -> n.Expr:
+        return self.expr(0)
+
+    def expr(self, min_bp: int) -> n.Expr:
+        kind, item = self.stream[self.pos]
+        self.pos += 1
+        left: n.Expr
+        if kind == "pre":
+            op = _op(item)
+            operand = self.expr(_PREFIX[op])
+            left = n.Unary(op, operand, self.owner._tok(item).to(operand.span))
+        else:
+            left = item
+        while self.pos < len(self.stream):
+            tok = self.stream[self.pos][1]
+            op = _op(tok)
+            lbp, rbp = _INFIX[op]
+            if lbp < min_bp:
+                break
+            self.pos += 1
+            right = self.expr(rbp)
+            left = n.Binary(op, left, right, left.span.to(right.span), self.owner._tok(tok))
+            if op in _RELATION_OPS and self.pos < len(self.stream):
+                nxt = _op(self.stream[self.pos][1])
+                if nxt in _RELATION_OPS and _INFIX[nxt][0] >= min_bp:
+                    raise RobolangError(
+                        [
+                            error(
+                                "E132",
+                                "comparisons do not chain",
+                                self.owner._tok(self.stream[self.pos][1]),
+                                hint="write a < b AND b < c",
+                            )
+                        ]
+                    )
+        return left
 
 
 def _unquote(tok: Token) -> str:
@@ -474,5 +554,10 @@ def _unquote(tok: Token) -> str:
 def to_program(tree: Tree[Token], source: SourceFile) -> tuple[n.Program, list[Diagnostic]]:
     """Build the node tree of one file and the syntactic warnings found on the way."""
     transformer = AlTransformer(source)
-    program = transformer.transform(tree)
+    try:
+        program = transformer.transform(tree)
+    except VisitError as exc:  # a syntax diagnostic raised inside a rule method
+        if isinstance(exc.orig_exc, RobolangError):
+            raise exc.orig_exc from None
+        raise
     return program, transformer.diagnostics

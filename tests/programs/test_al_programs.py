@@ -29,8 +29,16 @@ def _check(path: Path, monkeypatch: pytest.MonkeyPatch):  # type: ignore[no-unty
 
 def test_there_are_programs() -> None:
     names = {p.name for p in PROGRAMS}
-    assert {"bolt_insertion.al", "01_posicion_y_lugar_de_trabajo.al", "04_sensores_y_flujo_de_control.al",
-            "foo.al", "hand_over.al", "palletize.al", "peg_in_hole.al", "transfer.al"} <= names
+    assert {
+        "bolt_insertion.al",
+        "01_posicion_y_lugar_de_trabajo.al",
+        "04_sensores_y_flujo_de_control.al",
+        "foo.al",
+        "hand_over.al",
+        "palletize.al",
+        "peg_in_hole.al",
+        "transfer.al",
+    } <= names
 
 
 @pytest.mark.parametrize("path", PROGRAMS, ids=lambda p: str(p.relative_to(REPO / "programs")))
@@ -91,12 +99,17 @@ def test_seed_force_slide(monkeypatch: pytest.MonkeyPatch) -> None:
     assert isinstance(monitor.action[0], ir.Abort)
     assert monitor.action[0].items[0] == ir.Const("No hay agujero", monitor.action[0].items[0].type)
     assert [(f.kind, f.axis.name) for f in insert.forces if isinstance(f.axis, ir.Global)] == [
-        ("force", "zhat"), ("force", "xhat"), ("force", "yhat")]
+        ("force", "zhat"),
+        ("force", "xhat"),
+        ("force", "yhat"),
+    ]
     assert insert.duration is not None
     # the includes keep their own file names
     assert checked.program.files == (
-        "programs/al/seed/04_sensores_y_flujo_de_control.al", "programs/al/seed/punto_A.al",
-        "programs/al/seed/01_posicion_y_lugar_de_trabajo.al")
+        "programs/al/seed/04_sensores_y_flujo_de_control.al",
+        "programs/al/seed/punto_A.al",
+        "programs/al/seed/01_posicion_y_lugar_de_trabajo.al",
+    )
 
 
 def test_seed_decimal_comma_as_written(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -106,8 +119,8 @@ def test_seed_decimal_comma_as_written(monkeypatch: pytest.MonkeyPatch) -> None:
     checked = check_file(path)
     assert not checked.ok
     assert render_all(checked.diagnostics, checked.sources) == (
-        "tests/fixtures/seed_verbatim/03_sentencias_de_movimiento.al:6:15: error[E102]: '2,5' is not a number:"
-        " AL writes decimals with a point\n"
+        "tests/fixtures/seed_verbatim/03_sentencias_de_movimiento.al:6:15: error[E102]: "
+        "'2,5' is not a number: AL writes decimals with a point\n"
         "6 | OPEN bhand TO 2,5 * pulgadas;\n"
         "  |               ^^^\n"
         "  hint: write 2.5"
