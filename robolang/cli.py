@@ -307,7 +307,7 @@ def _cmd_check(args: argparse.Namespace) -> int:
             from robolang.ir.format import format_program
 
             print(format_program(checked.program), end="")
-        elif not args.json:
+        if not args.json:
             status = "ok" if not errors else f"{errors} error{'s' if errors != 1 else ''}"
             extra = f", {warnings} warning{'s' if warnings != 1 else ''}" if warnings else ""
             print(f"{name}: {status}{extra}", file=sys.stderr)

@@ -10,10 +10,12 @@ program (or procedure) level, and ``strict`` makes that an error.
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import itertools
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from typing import TypeVar
 
 from robolang.al import nodes as n
 from robolang.al.keywords import KEYWORDS
@@ -45,6 +47,8 @@ from robolang.units import (
     VELOCITY,
     Dim,
 )
+
+_T = TypeVar("_T")
 
 # ---- symbols ------------------------------------------------------------------------
 
@@ -215,9 +219,14 @@ class Checker:
         self.procedures: list[ir.Procedure] = []
         self.proc_stack: list[ProcSym] = []
         self.motion_depth = 0
+        self.monitor_depth = 0
         self.dimensions: dict[str, Dim] = dict(DIMENSION_WORDS)
         self.monitor_uids = itertools.count(1)
         self._typo_index: dict[str, set[str]] = {}
+        self._dimension_spans: dict[str, Span] = {}
+        # Variables whose open dimension was fixed after they were first referenced: the IR is
+        # re-typed at the end so that each variable has one type throughout.
+        self._refined: dict[int, VarSym] = {}
 
     # ---- diagnostics ------------------------------------------------------------------
     def error(
@@ -314,6 +323,11 @@ class Checker:
         body = self.block_body(program.body, scope)
         declares = tuple(ir.Declare(v.ref(v.span), (), v.span) for v in scope.implicit)
         self.scopes.pop()
+        if self._refined:
+            final = {uid: sym.type for uid, sym in self._refined.items()}
+            body = _retype(body, final)
+            self.procedures = list(_retype(tuple(self.procedures), final))
+            declares = _retype(declares, final)
         result = ir.Program(
             "al",
             declares + body,
@@ -338,6 +352,10 @@ class Checker:
         """Hoist the declarations of ``body`` into ``scope``, then check its statements."""
         stmts = self._flatten(body)
         hoisted: list[tuple[VarSym, tuple[tuple[ir.Expr, ir.Expr], ...], Span]] = []
+        # Dimensions first: a declaration may use a dimension declared further down.
+        for stmt in stmts:
+            if isinstance(stmt, n.DimensionDecl):
+                self._declare_dimension(stmt)
         for stmt in stmts:
             hoisted.extend(self._hoist(stmt, scope))
         out: list[ir.Stmt] = []
@@ -350,7 +368,7 @@ class Checker:
             out.extend(self.statement(stmt))
             if isinstance(stmt, n.Abort):
                 stopped = "ABORT"
-            elif isinstance(stmt, n.Return):
+            elif isinstance(stmt, n.Return) and self.proc_stack:
                 stopped = "RETURN"
         # Declarations are emitted after the statements are checked, so that a plain SCALAR shows
         # the dimension its first assignment gave it.
@@ -372,7 +390,7 @@ class Checker:
                     "E205",
                     f"unknown dimension '{spec.dim_word.name}'",
                     spec.dim_word.span,
-                    hint or "dimensions: " + ", ".join(sorted(DIMENSION_WORDS)),
+                    hint or "dimensions: " + ", ".join(sorted(self.dimensions)),
                 )
                 return t.ERROR
         word = spec.type_word
@@ -424,13 +442,6 @@ class Checker:
                 )
                 self.declare(scope, item.name, sym)
                 out.append((sym, bounds, item.span))
-        elif isinstance(stmt, n.DimensionDecl):
-            dim = self._dimension_expr(stmt.value)
-            if dim is not None:
-                if stmt.name.key in self.dimensions and stmt.name.key in DIMENSION_WORDS:
-                    self.error("E209", f"'{stmt.name.name}' is a predefined dimension", stmt.name.span)
-                else:
-                    self.dimensions[stmt.name.key] = dim
         elif isinstance(stmt, n.ProcDecl):
             result = self._type_of_spec(stmt.result, "a typed procedure", False) if stmt.result else None
             params = []
@@ -440,11 +451,28 @@ class Checker:
             self.declare(
                 scope, stmt.name, ProcSym(stmt.name.name, next(self._uids), params, result, stmt.name.span)
             )
-        elif isinstance(stmt, n.Labelled) and isinstance(stmt.stmt, n.Monitor):
-            self.declare(
-                scope, stmt.label, LabelSym(stmt.label.name, next(self.monitor_uids), stmt.label.span)
-            )
+        for labelled in _labelled_monitors(stmt):
+            label = labelled.label
+            self.declare(scope, label, LabelSym(label.name, next(self.monitor_uids), label.span))
         return out
+
+    def _declare_dimension(self, stmt: n.DimensionDecl) -> None:
+        dim = self._dimension_expr(stmt.value)
+        if dim is None:
+            return
+        key = stmt.name.key
+        if key in DIMENSION_WORDS:
+            self.error("E209", f"'{stmt.name.name}' is a predefined dimension", stmt.name.span)
+        elif key in self._dimension_spans:
+            self.error(
+                "E209",
+                f"the dimension '{stmt.name.name}' is declared twice",
+                stmt.name.span,
+                notes=((self._dimension_spans[key], "first declared here"),),
+            )
+        else:
+            self.dimensions[key] = dim
+            self._dimension_spans[key] = stmt.name.span
 
     def _dimension_expr(self, expr: n.Expr) -> Dim | None:
         if isinstance(expr, n.Name):
@@ -483,6 +511,11 @@ class Checker:
         ):
             return self.error(
                 "E307", f"an index or bound must be a plain number, not {_a(_kind(value.type))}", expr.span
+            )
+        constant = _constant_number(expr)
+        if constant is not None and not constant.is_integer():
+            return self.error(
+                "E307", f"an index or bound must be a whole number, not {constant:g}", expr.span
             )
         return value
 
@@ -556,7 +589,7 @@ class Checker:
                 return None
             element = self._element(sym, target)
             if element is not None:
-                self._check_assignable(sym.type.element, value_type, target.span, sym, update=False)
+                self._check_assignable(sym.type.element, value_type, target.span, sym, update=True)
             return element
         if sym is None or (_soft(key, sym) and not self.strict):
             if isinstance(sym, ConstSym):
@@ -656,7 +689,11 @@ class Checker:
                     notes=_declared_here(sym),
                 )
             elif update and target.dim is None and dim is not None:
-                sym.type = type(target)(dim)
+                refined: t.Type = type(target)(dim)
+                if isinstance(sym.type, t.ArrayType):
+                    refined = t.ArrayType(refined, sym.type.rank)
+                sym.type = refined
+                self._refined[sym.uid] = sym
             return
         if t.is_pose(target) and t.is_pose(value):
             return  # FRAME and TRANS are both homogeneous transforms; the variable keeps its kind
@@ -716,11 +753,17 @@ class Checker:
                     f"the {what} of this FOR is {_a(_kind(part.type))}, the start {_dim_phrase(dim)} SCALAR",
                     part.span,
                 )
-        var = self.assign_target(n.Name(stmt.var.name, stmt.var.span), t.ScalarType(dim), stmt.var.span)
-        if var is None:
+        declared = self.lookup(stmt.var.key)
+        if isinstance(declared, VarSym) and not isinstance(declared.type, t.ScalarType | t.ErrorType):
+            self.error(
+                "E309",
+                f"the FOR variable '{stmt.var.name}' must be a SCALAR, not {_a(_kind(declared.type))}",
+                stmt.var.span,
+                notes=_declared_here(declared),
+            )
             return []
-        if not isinstance(var, ir.Var) or not isinstance(var.type, t.ScalarType):
-            self.error("E309", f"the FOR variable '{stmt.var.name}' must be a SCALAR", stmt.var.span)
+        var = self.assign_target(n.Name(stmt.var.name, stmt.var.span), t.ScalarType(dim), stmt.var.span)
+        if not isinstance(var, ir.Var):
             return []
         body = self.stmts(stmt.body)
         return [ir.For(var, start, step, until, body, stmt.span)]
@@ -802,7 +845,11 @@ class Checker:
         span: Span,
         uid: int | None = None,
     ) -> ir.Monitor:
-        cond = self.condition(cond_node, "ON")
+        self.monitor_depth += 1
+        try:
+            cond = self.condition(cond_node, "ON")
+        finally:
+            self.monitor_depth -= 1
         action = self.stmts(action_node)
         if isinstance(action_node, n.Empty):
             self.error("E412", "an ON monitor needs an action after DO", span)
@@ -939,6 +986,14 @@ class Checker:
             value = self.expr(arg)
             if by_ref and not isinstance(value, ir.Var | ir.Element):
                 self.error("E314", f"parameter '{pname}' is REFERENCE: pass a variable", arg.span)
+            elif (
+                by_ref
+                and isinstance(arg, n.Name | n.Index)
+                and isinstance(var := self.lookup(arg.name.lower()), VarSym)
+            ):
+                # The procedure may assign the parameter: the variable must be able to hold it.
+                target = var.type.element if isinstance(var.type, t.ArrayType) else var.type
+                self._check_assignable(target, ptype, arg.span, var, update=True)
             elif not self._fits(ptype, value.type):
                 self.error(
                     "E305",
@@ -1005,6 +1060,9 @@ class Checker:
     def stmt_affix(self, stmt: n.Affix) -> list[ir.Stmt]:
         child = self._frame_var(stmt.child, "AFFIX", allow_arm=False)
         parent = self._frame_var(stmt.parent, "AFFIX … TO", allow_arm=True)
+        if isinstance(child, ir.Var) and isinstance(parent, ir.Var) and child.uid == parent.uid:
+            self.error("E418", f"'{child.name}' cannot be affixed to itself", stmt.span)
+            return []
         at = None
         if stmt.at is not None:
             at = self.expr(stmt.at)
@@ -1404,6 +1462,10 @@ class Checker:
 
     def name(self, node: n.Name) -> ir.Expr:
         sym = self.lookup(node.name.lower())
+        if sym is None and self.monitor_depth > 0 and node.name.lower() == "duration":
+            # ON DURATION > 3*seconds: the time since the monitor was armed (for a MOVE's own
+            # monitors, since the motion started).
+            return ir.Apply("elapsed", (), t.ScalarType(TIME), node.span)
         if sym is None:
             return self._unknown(node.name, node.span, "name")
         if isinstance(sym, VarSym):
@@ -1645,6 +1707,11 @@ class Checker:
         def arity(*counts: int) -> bool:
             if len(args) in counts:
                 return True
+            for left, right in itertools.pairwise(node.args):
+                comma = _decimal_comma(left, right)
+                if comma is not None:  # VECTOR(1, 2,5, 3): the seed's decimal comma
+                    self.diagnostics.append(comma)
+                    return False
             self.error(
                 "E313",
                 f"{name} takes {' or '.join(map(str, counts))} argument(s), got {len(args)}",
@@ -1765,7 +1832,7 @@ class Checker:
                 return ir.Const(0.0, t.ERROR, "", span)
             if not _unify(dims[0], ANGLE)[0]:
                 hint = (
-                    "write e.g. SIN(30*deg), or SIN(x*rad) for a number in radians"
+                    f"write e.g. {name}(30*deg), or {name}(x*rad) for a number in radians"
                     if dims[0] == DIMENSIONLESS
                     else None
                 )
@@ -1815,6 +1882,63 @@ class Checker:
                     )
             return ir.Apply(name.lower(), tup, t.ScalarType(dim), span)
         raise AssertionError(f"built-in {name} has no checker")
+
+
+_NOT_RETYPED = frozenset({"span", "type", "result"})
+_LEAVES = (ir.Const, ir.Global, ir.Device, ir.CurrentLocation, str, float, int, bool, type(None))
+_RETYPED_FIELDS: dict[type, tuple[str, ...]] = {}
+
+
+def _retype(node: _T, types: dict[int, t.Type]) -> _T:
+    """``node`` with every reference to a variable in ``types`` carrying that (final) type."""
+    if isinstance(node, _LEAVES):
+        return node
+    if isinstance(node, ir.Var):
+        ty = types.get(node.uid)
+        return node if ty is None or ty == node.type else dataclasses.replace(node, type=ty)
+    if isinstance(node, tuple):
+        items = tuple(_retype(x, types) for x in node)
+        return node if all(a is b for a, b in zip(items, node, strict=True)) else items  # type: ignore[return-value]
+    cls = type(node)
+    names = _RETYPED_FIELDS.get(cls)
+    if names is None:
+        if not dataclasses.is_dataclass(node):
+            return node
+        names = tuple(f.name for f in dataclasses.fields(node) if f.name not in _NOT_RETYPED)
+        _RETYPED_FIELDS[cls] = names
+    changes: dict[str, object] = {}
+    for name in names:
+        value = getattr(node, name)
+        new = _retype(value, types)
+        if new is not value:
+            changes[name] = new
+    if isinstance(node, ir.Element):
+        array_t = types.get(node.array.uid)
+        if isinstance(array_t, t.ArrayType) and array_t.element != node.type:
+            changes["type"] = array_t.element
+    return dataclasses.replace(node, **changes) if changes else node  # type: ignore[type-var]
+
+
+def _labelled_monitors(stmt: n.Stmt) -> Iterable[n.Labelled]:
+    """Labelled monitors in ``stmt`` that belong to the enclosing block (not to an inner block)."""
+    if isinstance(stmt, n.Labelled):
+        if isinstance(stmt.stmt, n.Monitor):
+            yield stmt
+    elif isinstance(stmt, n.If):
+        yield from _labelled_monitors(stmt.then)
+        if stmt.else_ is not None:
+            yield from _labelled_monitors(stmt.else_)
+    elif isinstance(stmt, n.While | n.For):
+        yield from _labelled_monitors(stmt.body)
+    elif isinstance(stmt, n.DoUntil):
+        for s in stmt.body:
+            yield from _labelled_monitors(s)
+    elif isinstance(stmt, n.Case):
+        for item in stmt.items:
+            yield from _labelled_monitors(item.body)
+    elif isinstance(stmt, n.Cobegin):
+        for s in stmt.branches:
+            yield from _labelled_monitors(s)
 
 
 def _leaf(expr: n.Expr, side: str) -> n.Expr:

@@ -7,9 +7,22 @@ import functools
 from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedInput
 
+from robolang.al.keywords import KEYWORDS
 from robolang.diagnostics import Diagnostic, RobolangError
 from robolang.resources import grammar_path
 from robolang.source import SourceFile
+
+
+def _keyword(tok: Token) -> Token:
+    """Lexer callback: a NAME spelt like a keyword (in any case) is that keyword.
+
+    A dictionary look-up per name; Lark's own case-insensitive string terminals cost a regular
+    expression match per name, which made lexing a third slower.
+    """
+    upper = tok.value.upper()
+    if upper in KEYWORDS:
+        tok.type = upper
+    return tok
 
 
 @functools.cache
@@ -20,6 +33,7 @@ def al_parser() -> Lark:
         parser="lalr",
         lexer="basic",
         propagate_positions=True,
+        lexer_callbacks={"NAME": _keyword},
         maybe_placeholders=False,
         start=["start", "expr", "stmt"],
         cache=True,  # a pickled parse table in the temp folder, keyed by a hash of the grammar

@@ -133,6 +133,11 @@ CATALOGUE: dict[str, tuple[str, str | None, tuple[str, ...]]] = {
         "assign it (x ← value) or call a procedure (p(…))",
         ("a", "a;", "BEGIN a END", "x1 <- 1; grasp; x1 <- 2"),
     ),
+    "E135": (
+        "only a MOVE takes WITH and VIA clauses",
+        "end this statement with ';' and start the next one (or move the clause to a MOVE)",
+        ("OPEN bhand TO 1*inches; WITH DURATION = 1*seconds", "x <- 1; WITH DURATION = 1*seconds"),
+    ),
     "E130": ("OPEN and CLOSE need a hand, e.g. OPEN bhand TO 2*inches", None, ("OPEN;", "CLOSE TO 1*inches")),
 }
 
@@ -171,10 +176,12 @@ def _point(source: SourceFile, line: int, column: int, length: int = 1) -> Span:
     return Span(source.name, line, column, line, column + max(length, 1))
 
 
-def _keyword_hint(word: str) -> str | None:
+def _keyword_hint(word: str, allowed: set[str] | frozenset[str], cutoff: float = 0.8) -> str | None:
+    """The hint "did you mean K?" for a word close to a keyword K that may stand here."""
     if word.upper() in KEYWORDS:
         return None
-    close = difflib.get_close_matches(word.upper(), sorted(KEYWORDS), n=1, cutoff=0.75)
+    candidates = sorted(k for k in KEYWORDS if k in allowed)
+    close = difflib.get_close_matches(word.upper(), candidates, n=1, cutoff=cutoff)
     return f"did you mean {close[0]}?" if close else None
 
 
@@ -225,46 +232,139 @@ def _unshift(span: Span, by: int) -> Span:
 
 def _explain_program(exc: UnexpectedInput, source: SourceFile, parser: Lark) -> Diagnostic:
     if isinstance(exc, UnexpectedCharacters):
-        pos = exc.pos_in_stream or 0
-        ch = source.text[pos] if pos < len(source.text) else "?"
-        span = _point(source, exc.line, exc.column)
-        if ch == "'":
-            return error("E103", "strings use double quotes", span, hint='write "text"')
-        return error("E103", f"unexpected character {ch!r}", span)
+        return _bad_character(exc, source)
     if not isinstance(exc, UnexpectedToken):
         return error("E100", "unexpected end of the file", source.end_span())
     tok = exc.token
     at_end = tok.type == "$END"
     span = source.end_span() if at_end else _point(source, tok.line or 1, tok.column or 1, len(tok.value))
-    comma = _decimal_comma(source, tok.start_pos) if tok.type == "COMMA" else None
-    if comma is not None:
-        return comma
+    before, after = _neighbours(source, parser, tok)
+    prev = before[-1] if before else None
     acceptable = set(exc.accepts or exc.expected)
-    # A misspelt keyword: the word before the error is close to a keyword (MOOVE barm …) or
-    # the unexpected word is (MOVE barm TOO …).
-    word_hint = _keyword_hint(tok.value) if tok.type == "NAME" else None
-    if word_hint is None and tok.start_pos is not None:
-        prev = re.search(r"([^\W\d]\w*)\s*$", source.text[: tok.start_pos])
-        if prev and (hint := _keyword_hint(prev.group(1))):
-            where = _point(source, *_line_col(source, prev.start(1)), len(prev.group(1)))
-            return error("E131", f"{prev.group(1)!r} is not a keyword of AL", where, hint=hint)
-    label = _match_catalogue(exc, parser)
-    if label is None or label in _REFINE:
-        label = _refine(exc, acceptable) or label
-    if label is None and "NAME" in acceptable and tok.type in KEYWORDS:
-        label = "E124"
+    if tok.type == "COMMA" and (comma := _decimal_comma(source, tok.start_pos)) is not None:
+        return comma
+    if tok.type == "CONT_SEMI":  # OPEN bhand; WITH … — the ';' was read as a continuation
+        message, hint, _ = CATALOGUE["E135"]
+        return error("E135", message, span, hint=hint)
+    # A reserved word used as a name: in a name's place (after ←, a type word, a comma …) or
+    # followed by what follows a name (← ( [ , :).
+    if (
+        tok.type in KEYWORDS
+        and "NAME" in acceptable
+        and (
+            (prev is not None and prev.type in _NAME_CONTEXT)
+            or (after is not None and after.type in _AFTER_NAME)
+        )
+    ):
+        return _reserved(tok, span)
+    if tok.type == "ASSIGN" and prev is not None and prev.type in KEYWORDS:  # begin ← 1
+        return _reserved(prev, _point(source, prev.line or 1, prev.column or 1, len(prev.value)))
+    # A misspelt keyword: the unexpected word is close to a keyword that may stand here
+    # (MOVE barm TOO …), or a statement starts with a word close to a statement keyword (MOEV …).
+    word_hint = None
+    if tok.type == "NAME":
+        word_hint = _keyword_hint(tok.value, acceptable)
+    if word_hint is None and prev is not None and prev.type == "NAME":
+        start_of_statement = len(before) < 2 or before[-2].type in _STATEMENT_BOUNDARY
+        hint = _keyword_hint(prev.value, _STATEMENT_STARTS, 0.75) if start_of_statement else None
+        if hint is not None:
+            where = _point(source, prev.line or 1, prev.column or 1, len(prev.value))
+            return error("E131", f"{prev.value!r} is not a keyword of AL", where, hint=hint)
+    label, exact = _match_catalogue(exc, parser)
+    if (not exact or label in _REFINE) and (refined := _refine(exc, acceptable)) is not None:
+        label = refined
+    if label is None and at_end:
+        for closer, code in (("END", "E115"), ("COEND", "E125"), ("UNTIL", "E126")):
+            if closer in acceptable:
+                label = code
+                break
     if label is None and "SEMICOLON" in acceptable and tok.type in _STATEMENT_STARTS:
         label = "E110"
+    if label is None and {"NAME", "NUMBER", "LPAR"} <= acceptable and not {"SEMICOLON", "$END"} & acceptable:
+        label = "E117"  # an operand was expected: OPEN bhand TO <end of file>
     if label is not None:
         message, hint, _ = CATALOGUE[label]
-        if label == "E124" and tok.type in KEYWORDS:
-            hint = f"'{tok.value}' is reserved; choose another name"
         return error(label, message, span, hint=word_hint or hint)
     expected = sorted({_readable(t) for t in acceptable if t not in ("CONT_SEMI", "SEMI_DO")})
-    found = "the end of the file" if at_end else repr(tok.value)
+    found = "end of the file" if at_end else repr(tok.value)
     if len(expected) > 6:
         return error("E100", f"unexpected {found} here", span, hint=word_hint)
     return error("E100", f"unexpected {found}; expected {', '.join(expected)}", span, hint=word_hint)
+
+
+# Tokens after which a word stands where a name is expected, and tokens that follow a name.
+_NAME_CONTEXT = frozenset(
+    {
+        "ASSIGN",
+        "COMMA",
+        "SCALAR",
+        "VECTOR",
+        "ROT",
+        "FRAME",
+        "TRANS",
+        "EVENT",
+        "ARRAY",
+        "PROCEDURE",
+        "PLUS",
+        "MINUS",
+        "MULOP",
+        "EQ",
+        "RELOP",
+        "LPAR",
+        "LSQB",
+        "ENABLE",
+        "DISABLE",
+        "SIGNAL",
+        "WAIT",
+        "DIMENSION",
+        "VALUE",
+        "REFERENCE",
+    }
+)
+_AFTER_NAME = frozenset({"ASSIGN", "LPAR", "LSQB", "COMMA", "COLON"})
+_STATEMENT_BOUNDARY = frozenset({"SEMICOLON", "SEMI_DO", "BEGIN", "THEN", "ELSE", "DO", "COBEGIN", "COLON"})
+
+
+def _reserved(tok: Token, span: Span) -> Diagnostic:
+    message, _, _ = CATALOGUE["E124"]
+    return error("E124", message, span, hint=f"'{tok.value}' is reserved; choose another name")
+
+
+def _bad_character(exc: UnexpectedCharacters, source: SourceFile) -> Diagnostic:
+    pos = exc.pos_in_stream or 0
+    ch = source.text[pos] if pos < len(source.text) else "?"
+    span = _point(source, exc.line, exc.column)
+    if ch == "'":
+        return error("E103", "strings use double quotes", span, hint='write "text"')
+    if ch == "{":
+        return error(
+            "E104", "a comment that is never closed: '{' without '}'", span, hint="close the comment with }"
+        )
+    if ch == '"':
+        return error(
+            "E105",
+            "a string that is never closed",
+            span,
+            hint='a string ends with " on the same line; write "" for a quote inside it',
+        )
+    return error("E103", f"unexpected character {ch!r}", span)
+
+
+def _neighbours(source: SourceFile, parser: Lark, tok: Token) -> tuple[list[Token], Token | None]:
+    """The tokens before ``tok`` and the one after it (lexed again: this is the error path)."""
+    before: list[Token] = []
+    after: Token | None = None
+    end = tok.start_pos if tok.type != "$END" and tok.start_pos is not None else len(source.text)
+    try:
+        for t in parser.lex(source.text):
+            if t.start_pos is not None and t.start_pos < end:
+                before.append(t)
+            elif t.start_pos is not None and t.start_pos > end:
+                after = t
+                break
+    except UnexpectedInput:
+        pass
+    return before, after
 
 
 def _decimal_comma(source: SourceFile, pos: int | None) -> Diagnostic | None:
@@ -346,10 +446,10 @@ def _signatures(parser: Lark) -> tuple[tuple[str, object, frozenset[str], str], 
 
 
 #: Labels that describe the unexpected token itself: they only match on the same token type.
-_STRICT = frozenset({"E113", "E114", "E124", "E134"})
+_STRICT = frozenset({"E113", "E114", "E124", "E127", "E134"})
 
 
-def _match_catalogue(exc: UnexpectedInput, parser: Lark) -> str | None:
+def _match_catalogue(exc: UnexpectedInput, parser: Lark) -> tuple[str | None, bool]:
     """The catalogue label whose examples fail in the same parser state.
 
     This is Lark's ``match_examples`` reimplemented: Lark's also compares stack depths, which
@@ -357,7 +457,7 @@ def _match_catalogue(exc: UnexpectedInput, parser: Lark) -> str | None:
     share a state with different lookaheads.
     """
     if not isinstance(exc, UnexpectedToken) or exc.state is None:
-        return None
+        return None, False
     position = exc.state.position
     accepts = frozenset(exc.accepts or exc.expected)
     fallback = None
@@ -365,7 +465,7 @@ def _match_catalogue(exc: UnexpectedInput, parser: Lark) -> str | None:
         if state != position or ex_accepts != accepts:
             continue
         if token_type == exc.token.type:
-            return code
+            return code, True
         if code not in _STRICT:
             fallback = fallback or code
-    return fallback
+    return fallback, False

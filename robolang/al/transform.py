@@ -275,6 +275,11 @@ class AlTransformer(Transformer[Token, Any]):
         at = parts[2] if len(parts) > 2 else None
         return n.Affix(parts[0], parts[1], at, mode, self._span(meta))
 
+    @v_args(meta=True)
+    def affix_mode_first(self, meta: Meta, children: list[Any]) -> n.Affix:
+        child, parent, mode, at = _nodes(children)
+        return n.Affix(child, parent, at, mode, self._span(meta))
+
     def affix_mode(self, children: list[Token]) -> str:
         return children[0].type
 

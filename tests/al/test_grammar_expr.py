@@ -172,7 +172,7 @@ def test_names_keep_their_spelling_and_spans() -> None:
     ("text", "code"),
     [
         ("2,5", "E102"),
-        ('"abc', "E103"),
+        ('"abc', "E105"),
         ("'abc'", "E103"),
         ("a $ b", "E103"),
     ],
@@ -181,12 +181,15 @@ def test_invalid_expressions(text: str, code: str) -> None:
     assert syntax_error(text, "expr").code == code
 
 
-@pytest.mark.parametrize("text", ["f(1,)", "a[]", "VECTOR"])
-def test_malformed_expressions_are_generic_syntax_errors(text: str) -> None:
-    # Empty argument slots and a constructor without arguments: no catalogue entry fits these.
-    d = syntax_error(text, "expr")
+def test_a_constructor_without_arguments_is_a_generic_syntax_error() -> None:
+    d = syntax_error("VECTOR", "expr")
     assert d.code == "E100"
     assert d.message.startswith("unexpected ")
+
+
+@pytest.mark.parametrize("text", ["f(1,)", "a[]", "VECTOR(1, 2, )"])
+def test_an_empty_argument_slot_is_a_missing_expression(text: str) -> None:
+    assert syntax_error(text, "expr").code == "E117"
 
 
 @pytest.mark.parametrize(

@@ -465,7 +465,6 @@ def test_end_name_must_match_begin_name() -> None:
         ("REQUIRE foo", "E100", 9, "unexpected 'foo'; expected a string"),
         ("ENABLE 3", "E100", 8, "unexpected '3'; expected a name"),
         ("AFFIX a TO b RIGIDLY NONRIGIDLY", "E100", 22, None),
-        ("AFFIX a TO b RIGIDLY AT t", "E100", 22, None),
         ("a: b: ON c DO STOP", "E100", 5, None),
         ("PROCEDURE; STOP", "E100", 10, "unexpected ';'; expected a name"),
         ("CASE i OF s ← 1", "E100", 11, "unexpected 's'; expected BEGIN"),
@@ -496,3 +495,10 @@ def test_invalid_statements(text: str, code: str, column: int, message: str | No
 )
 def test_invalid_statements_from_the_stmt_rule(text: str, code: str) -> None:
     assert syntax_error(text, "stmt").code == code
+
+
+def test_affix_takes_the_mode_before_or_after_at() -> None:
+    # The AL notes' own example writes RIGIDLY before AT; both orders mean the same.
+    first = parse_stmt("AFFIX a TO b AT t RIGIDLY")
+    second = parse_stmt("AFFIX a TO b RIGIDLY AT t")
+    assert first == second == Affix(Name("a"), Name("b"), Name("t"), "RIGIDLY")

@@ -57,7 +57,7 @@ def test_format_program_prints_every_statement() -> None:
         "main",
         'block "everything"',
         "declare f: FRAME",
-        "declare a[1:3]: any-dimension SCALAR ARRAY[:]",
+        "declare a[1:3]: dimensionless SCALAR ARRAY[:]",
         "declare e: EVENT",
         "assign f: FRAME ← bpark",
         "assign a[1]: dimensionless SCALAR ← call sq(2)",

@@ -296,13 +296,15 @@ def test_a_device_name_is_not_a_misspelt_keyword() -> None:
     assert d.code != "E131" and "AND" not in (d.hint or ""), d
 
 
-@pytest.mark.parametrize(
-    "text",
-    ["x1 ← 1; THEN y1 ← 2", "MOVE barm TO bpark; COMMENT slow; WITH DURATION = 1*seconds"],
-)
-def test_a_stray_keyword_starting_a_statement_is_not_called_a_name(text: str) -> None:
-    d = syntax_error(text)
+def test_a_stray_keyword_starting_a_statement_is_not_called_a_name() -> None:
+    d = syntax_error("x1 ← 1; THEN y1 ← 2")
     assert d.code != "E124" and "choose another name" not in (d.hint or ""), d
+
+
+def test_a_comment_statement_between_a_move_and_its_clause_is_skipped() -> None:
+    checked = check_text("MOVE barm TO bpark; COMMENT slow; WITH DURATION = 1*seconds")
+    assert checked.ok
+    assert [d.code for d in checked.diagnostics] == ["W101"]
 
 
 def test_a_continuation_after_a_statement_that_takes_no_clauses() -> None:
