@@ -13,6 +13,7 @@ nav:
   - Units: units.md
   - AL language: al-language.md
   - AL diagnostics: al-diagnostics.md
+  - AML language: aml-language.md
   - Command line: cli.md
 markdown_extensions:
   - toc:

@@ -266,6 +266,8 @@ def _cmd_check(args: argparse.Namespace) -> int:
 
     worst = EXIT_OK
     everything: list[dict[str, object]] = []
+    if args.robot is not None:
+        _load_robot(args.robot)  # an unknown model is a usage error before any file is read
     def unusable(message: str) -> None:
         nonlocal worst
         print(f"robolang: error: {message}", file=sys.stderr)
@@ -278,15 +280,17 @@ def _cmd_check(args: argparse.Namespace) -> int:
             unusable(f"cannot read {name}: it is a folder")
             continue
         if dialect not in ("al", "aml"):
-            unusable(f"{name}: cannot tell the language from the extension; use .al or --dialect al")
-            continue
-        if dialect == "aml":
-            unusable(f"{name}: the AML front end is not available yet; only AL (.al) can be checked")
+            unusable(f"{name}: cannot tell the language from the extension; use .al or .aml, or --dialect")
             continue
         try:
-            from robolang.al import check_file
+            if dialect == "aml":
+                from robolang import aml
 
-            checked = check_file(path, strict=args.strict, allow_outside=args.allow_outside)
+                checked = aml.check_file(path, robot=args.robot or aml.DEFAULT_ROBOT, strict=args.strict)
+            else:
+                from robolang.al import check_file
+
+                checked = check_file(path, strict=args.strict, allow_outside=args.allow_outside)
         except FileNotFoundError:
             unusable(f"cannot read {name}: no such file")
             continue
@@ -331,7 +335,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
 
     p = sub.add_parser("check", help="check programs: syntax, names, types and dimensions")
-    p.add_argument("files", nargs="+", metavar="FILE", help=".al program files")
+    p.add_argument("files", nargs="+", metavar="FILE", help=".al or .aml program files")
     p.add_argument("--strict", action="store_true",
                    help="every variable must be declared (no declaring by first assignment)")
     p.add_argument("--json", action="store_true", help="print the diagnostics as a JSON list")
@@ -339,6 +343,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--dialect", choices=("al", "aml"), help="the language (default: from the extension)")
     p.add_argument("--allow-outside", action="store_true",
                    help="let REQUIRE reach files outside the program's folder")
+    p.add_argument("--robot", help="AML: the robot whose joints the program moves (default rs1)")
     p.set_defaults(func=_cmd_check)
 
     p = sub.add_parser("robots", help="list the robot models")

@@ -5,7 +5,7 @@
   to the next ``$``, are its expected stdout+stderr, and an optional last ``[exit N]`` line
   is its expected exit code (default 0);
 * ``toml`` blocks of the robot page are loaded as robot model files;
-* ``al`` blocks are checked: no errors and no warnings, unless the fence says which codes it
+* ``al`` and ``aml`` blocks are checked: no errors and no warnings, unless the fence says which codes it
   expects (```` ```al errors=E301 ```` or ```` warns=W101 ````); ``file=NAME.al`` also writes the
   block to NAME.al next to the page's console commands (which run in a folder that holds a copy
   of ``programs/``).
@@ -39,13 +39,14 @@ def _blocks(kind: str) -> list[tuple[str, int, str]]:
     return out
 
 
-def _al_blocks() -> list[tuple[str, int, dict[str, str], str]]:
+def _al_blocks(kinds: tuple[str, ...] = ("al", "aml")) -> list[tuple[str, int, dict[str, str], str]]:
     out = []
     for page in DOCUMENTS:
         text = page.read_text(encoding="utf-8")
         for m in FENCE.finditer(text):
-            if m.group(1) == "al":
-                info = dict(item.split("=", 1) for item in m.group(2).split())
+            if m.group(1) in kinds:
+                info_text = m.group(2) + f" lang={m.group(1)}"
+                info = dict(item.split("=", 1) for item in info_text.split())
                 out.append((page.name, text.count("\n", 0, m.start()) + 1, info, m.group(3)))
     return out
 
@@ -133,13 +134,15 @@ AL = _al_blocks()
 
 @pytest.mark.parametrize(("page", "line", "info", "code"), AL, ids=[f"{p}:{n}" for p, n, _, _ in AL])
 def test_al_blocks_check(page: str, line: int, info: dict[str, str], code: str, tmp_path: Path) -> None:
+    from robolang import aml
     from robolang.al import check_file
     from robolang.diagnostics import render_all
 
     _prepare_folder(page, tmp_path)
-    path = tmp_path / info.get("file", f"block_{line}.al")
+    lang = info["lang"]
+    path = tmp_path / info.get("file", f"block_{line}.{lang}")
     path.write_text(code, encoding="utf-8")
-    checked = check_file(path)
+    checked = aml.check_file(path) if lang == "aml" else check_file(path)
     errors = {d.code for d in checked.diagnostics if d.is_error}
     warnings = {d.code for d in checked.diagnostics if not d.is_error}
     shown = render_all(checked.diagnostics, checked.sources)
@@ -153,7 +156,9 @@ def test_every_diagnostic_code_is_documented() -> None:
     used: set[str] = set()
     for module in (REPO / "robolang").rglob("*.py"):
         used |= set(re.findall(r'"([EW]\d{3})"', module.read_text(encoding="utf-8")))
-    page = (REPO / "docs" / "pages" / "al-diagnostics.md").read_text(encoding="utf-8")
-    documented = set(re.findall(r"^\| `([EW]\d{3})` \|", page, re.MULTILINE))
+    documented: set[str] = set()
+    for name in ("al-diagnostics.md", "aml-language.md"):
+        page = (REPO / "docs" / "pages" / name).read_text(encoding="utf-8")
+        documented |= set(re.findall(r"^\| `([EW]\d{3})` \|", page, re.MULTILINE))
     assert used - documented == set(), "codes without a row in al-diagnostics.md"
     assert documented - used == set(), "documented codes that nothing emits"

@@ -31,7 +31,8 @@ from robolang.al.prelude import (
     DeviceInfo,
 )
 from robolang.al.syntax_errors import decimal_comma_error
-from robolang.diagnostics import Diagnostic, Severity, error, warning
+from robolang.diagnostics import Diagnostic, Severity
+from robolang.frontend import Reporter
 from robolang.ir import nodes as ir, types as t
 from robolang.ir.types import dim_text
 from robolang.source import Span
@@ -208,12 +209,12 @@ _RELATIONS = {"=": "eq", "<>": "ne", "<": "lt", ">": "gt", "<=": "le", ">=": "ge
 _UNIT_HINT = "multiply by a unit, e.g. 2*inches, 90*deg, 3*seconds, 10*ounces"
 
 
-class Checker:
+class Checker(Reporter):
     """Checks one program (see the module doc); use :func:`check_program`."""
 
     def __init__(self, strict: bool = False) -> None:
         self.strict = strict
-        self.diagnostics: list[Diagnostic] = []
+        super().__init__()
         self._uids = itertools.count(1)
         self.scopes: list[Scope] = [self._prelude()]
         self.procedures: list[ir.Procedure] = []
@@ -227,21 +228,6 @@ class Checker:
         # Variables whose open dimension was fixed after they were first referenced: the IR is
         # re-typed at the end so that each variable has one type throughout.
         self._refined: dict[int, VarSym] = {}
-
-    # ---- diagnostics ------------------------------------------------------------------
-    def error(
-        self,
-        code: str,
-        message: str,
-        span: Span,
-        hint: str | None = None,
-        notes: tuple[tuple[Span, str], ...] = (),
-    ) -> ir.Const:
-        self.diagnostics.append(error(code, message, span, hint, notes))
-        return ir.Const(0.0, t.ERROR, "<error>", span)
-
-    def warn(self, code: str, message: str, span: Span, hint: str | None = None) -> None:
-        self.diagnostics.append(warning(code, message, span, hint))
 
     # ---- scopes -----------------------------------------------------------------------
     def _prelude(self) -> Scope:
@@ -1024,7 +1010,7 @@ class Checker:
         width = self.expect_scalar(stmt.width, LENGTH, f"{stmt.op} … TO") if stmt.width is not None else None
         if hand is None:
             return []
-        return [ir.Hand(stmt.op.lower(), hand, width, stmt.span)]
+        return [ir.Hand(stmt.op.lower(), hand, width, span=stmt.span)]
 
     def stmt_center(self, stmt: n.Center) -> list[ir.Stmt]:
         arm = self._device(stmt.device, ("arm", "hand"), "CENTER", "barm", as_arm=True)
@@ -1159,7 +1145,7 @@ class Checker:
             parts.config,
             parts.path,
             tuple(monitors),
-            stmt.span,
+            span=stmt.span,
         )
 
     def _once(self, name: str, span: Span, seen: dict[str, Span]) -> bool:

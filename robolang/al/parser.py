@@ -9,35 +9,14 @@ from lark.exceptions import UnexpectedInput
 
 from robolang.al.keywords import KEYWORDS
 from robolang.diagnostics import Diagnostic, RobolangError
-from robolang.resources import grammar_path
+from robolang.frontend import load_grammar
 from robolang.source import SourceFile
-
-
-def _keyword(tok: Token) -> Token:
-    """Lexer callback: a NAME spelt like a keyword (in any case) is that keyword.
-
-    A dictionary look-up per name; Lark's own case-insensitive string terminals cost a regular
-    expression match per name, which made lexing a third slower.
-    """
-    upper = tok.value.upper()
-    if upper in KEYWORDS:
-        tok.type = upper
-    return tok
 
 
 @functools.cache
 def al_parser() -> Lark:
     """The LALR parser for AL, built once per process (the parse table is cached on disk)."""
-    return Lark.open(
-        str(grammar_path("al")),
-        parser="lalr",
-        lexer="basic",
-        propagate_positions=True,
-        lexer_callbacks={"NAME": _keyword},
-        maybe_placeholders=False,
-        start=["start", "expr", "stmt"],
-        cache=True,  # a pickled parse table in the temp folder, keyed by a hash of the grammar
-    )
+    return load_grammar("al", KEYWORDS, ("start", "expr", "stmt"))
 
 
 def parse_tree(source: SourceFile, start: str = "start") -> Tree[Token]:

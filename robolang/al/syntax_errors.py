@@ -386,7 +386,7 @@ def decimal_comma_error(file: str, line: int, column: int, whole: str, fraction:
     span = Span(file, line, column, line, column + len(written))
     return error(
         "E102",
-        f"'{written}' is not a number: AL writes decimals with a point",
+        f"'{written}' is not a number: decimals are written with a point",
         span,
         hint=f"write {whole}.{fraction}",
     )

@@ -10,12 +10,13 @@ import dataclasses
 from collections.abc import Sequence
 from typing import Any
 
-from lark import Token, Transformer, Tree, v_args
+from lark import Token, Tree, v_args
 from lark.exceptions import VisitError
 from lark.tree import Meta
 
 from robolang.al import nodes as n
 from robolang.diagnostics import Diagnostic, RobolangError, error, warning
+from robolang.frontend import SpanTransformer
 from robolang.source import SourceFile, Span
 
 _KEYWORD_TYPES = frozenset({"SCALAR", "VECTOR", "ROT", "FRAME", "TRANS", "EVENT"})
@@ -50,25 +51,14 @@ def _nodes(children: Sequence[Any]) -> list[Any]:
     return [c for c in children if not isinstance(c, Token)]
 
 
-class AlTransformer(Transformer[Token, Any]):
+class AlTransformer(SpanTransformer):
     """Lark tree → nodes; collects syntactic warnings in ``self.diagnostics``."""
 
     def __init__(self, source: SourceFile) -> None:
-        super().__init__(visit_tokens=False)
-        self.source = source
+        super().__init__(source)
         self.diagnostics: list[Diagnostic] = []
 
     # ---- helpers ----------------------------------------------------------------------
-    def _span(self, meta: Meta) -> Span:
-        if getattr(meta, "empty", True):
-            return self.source.end_span()
-        return Span(self.source.name, meta.line, meta.column, meta.end_line, meta.end_column)
-
-    def _tok(self, tok: Token) -> Span:
-        line = tok.line or 1
-        col = tok.column or 1
-        return Span(self.source.name, line, col, tok.end_line or line, tok.end_column or col + len(tok))
-
     def _ident(self, tok: Token) -> n.Ident:
         return n.Ident(str(tok), self._tok(tok))
 

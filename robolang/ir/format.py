@@ -32,6 +32,10 @@ def expr_text(e: ir.Expr) -> str:
         return f"{e.fn}({', '.join(expr_text(a) for a in e.args)})"
     if isinstance(e, ir.CallValue):
         return f"call {e.name}({', '.join(expr_text(a) for a in e.args)})"
+    if isinstance(e, ir.Aggregate):
+        return "<" + ", ".join(expr_text(a) for a in e.items) + ">"
+    if isinstance(e, ir.Conditional):
+        return f"(if {expr_text(e.condition)} then {expr_text(e.then)} else {expr_text(e.else_)})"
     raise AssertionError(f"unknown IR expression {e!r}")
 
 
@@ -104,7 +108,8 @@ class _Printer:
             self.move(s.move, depth)
         elif isinstance(s, ir.Hand):
             width = f" to {expr_text(s.width)}" if s.width is not None else ""
-            self.line(depth, f"{s.op} {s.hand.name}{width}", s.span)
+            guards = "".join(f" (stop when {expr_text(g)} trips)" for g in s.guards)
+            self.line(depth, f"{s.op} {s.hand.name}{width}{guards}", s.span)
         elif isinstance(s, ir.Center):
             self.line(depth, f"center {s.arm.name}", s.span)
         elif isinstance(s, ir.Stop):
@@ -132,6 +137,8 @@ class _Printer:
             self.line(depth, f"{word}({', '.join(expr_text(i) for i in s.items)})", s.span)
         elif isinstance(s, ir.CallProc):
             self.line(depth, f"call {s.name}({', '.join(expr_text(a) for a in s.args)})", s.span)
+        elif isinstance(s, ir.Effect):
+            self.line(depth, f"{s.fn}({', '.join(expr_text(a) for a in s.args)})", s.span)
         elif isinstance(s, ir.Return):
             self.line(depth, "return" + (f" {expr_text(s.value)}" if s.value is not None else ""), s.span)
         else:
@@ -174,6 +181,15 @@ class _Printer:
             self.line(d, "config " + ", ".join(m.config))
         if m.path != "joint":
             self.line(d, f"path {m.path}")
+        if m.profile is not None:
+            p = m.profile
+            self.line(
+                d,
+                f"profile speed {expr_text(p.speed)} accel {expr_text(p.acceleration)} "
+                f"decel {expr_text(p.deceleration)}",
+            )
+        for g in m.guards:
+            self.line(d, f"stop when {expr_text(g)} trips")
         for mon in m.monitors:
             self.monitor(mon, d, "")
 

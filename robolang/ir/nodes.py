@@ -100,7 +100,27 @@ class CallValue:
     span: Span = field(default=NO_SPAN, compare=False, repr=False)
 
 
-Expr = Const | Global | Device | Var | Element | CurrentLocation | Apply | CallValue
+@dataclass(frozen=True, slots=True)
+class Aggregate:
+    """An AML aggregate literal ``<a, b, c>`` (elements evaluated left to right)."""
+
+    items: tuple[Expr, ...]
+    type: Type
+    span: Span = field(default=NO_SPAN, compare=False, repr=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Conditional:
+    """``IF c THEN a ELSE b`` as a value (only the chosen branch is evaluated)."""
+
+    condition: Expr
+    then: Expr
+    else_: Expr
+    type: Type
+    span: Span = field(default=NO_SPAN, compare=False, repr=False)
+
+
+Expr = Const | Global | Device | Var | Element | CurrentLocation | Apply | CallValue | Aggregate | Conditional
 
 # ---- motion -------------------------------------------------------------------------
 
@@ -174,6 +194,16 @@ class Monitor:
 
 
 @dataclass(frozen=True, slots=True)
+class MotionProfile:
+    """AML's ``<speed, acceleration, deceleration>``, in the moved joints' units per second (s²)."""
+
+    speed: Expr
+    acceleration: Expr
+    deceleration: Expr
+    span: Span = field(default=NO_SPAN, compare=False, repr=False)
+
+
+@dataclass(frozen=True, slots=True)
 class Move:
     """One motion of ``subject`` (an arm, or a frame affixed to one)."""
 
@@ -192,6 +222,8 @@ class Move:
     config: tuple[str, ...] = ()  # e.g. ("LEFTY", "ABOVE", "NOFLIP"); extension for the PUMA
     path: str = "joint"  # "joint" | "straight" (extension)
     monitors: tuple[Monitor, ...] = ()
+    guards: tuple[Expr, ...] = ()  # AML monitor values: the motion stops when one trips
+    profile: MotionProfile | None = None
     span: Span = field(default=NO_SPAN, compare=False, repr=False)
 
 
@@ -301,11 +333,12 @@ class MoveStmt:
 
 @dataclass(frozen=True, slots=True)
 class Hand:
-    """``open`` / ``close`` a hand, optionally to a finger opening."""
+    """``open`` / ``close`` a hand (optionally to an opening), or ``move`` it to an opening (AML)."""
 
     op: str
     hand: Device
     width: Expr | None = None
+    guards: tuple[Expr, ...] = ()  # AML monitor values: the fingers stop when one trips
     span: Span = field(default=NO_SPAN, compare=False, repr=False)
 
 
@@ -430,6 +463,15 @@ class CallProc:
 
 
 @dataclass(frozen=True, slots=True)
+class Effect:
+    """A built-in with a side effect on the cell: ``speed`` (AML SPEED), ``guide`` (GUIDE)."""
+
+    fn: str
+    args: tuple[Expr, ...]
+    span: Span = field(default=NO_SPAN, compare=False, repr=False)
+
+
+@dataclass(frozen=True, slots=True)
 class Return:
     """Return from the current procedure (with a value for typed procedures)."""
 
@@ -463,6 +505,7 @@ Stmt = (
     | Print
     | Prompt
     | CallProc
+    | Effect
     | Return
 )
 

@@ -95,6 +95,32 @@ class ArrayType:
 
 
 @dataclass(frozen=True, slots=True)
+class AggregateType:
+    """An AML aggregate ``<a, b, …>``: ``size`` elements (None when not known statically)."""
+
+    size: int | None = None
+
+    def __str__(self) -> str:
+        return "aggregate" if self.size is None else f"aggregate of {self.size}"
+
+
+@dataclass(frozen=True, slots=True)
+class MonitorType:
+    """An AML monitor value: made by MONITOR, passed to MOVE/DMOVE, queried by QMONITOR."""
+
+    def __str__(self) -> str:
+        return "monitor"
+
+
+@dataclass(frozen=True, slots=True)
+class DynamicType:
+    """An AML value whose kind is only known when the program runs (AML is dynamically typed)."""
+
+    def __str__(self) -> str:
+        return "value"
+
+
+@dataclass(frozen=True, slots=True)
 class ErrorType:
     """The type of an expression that already has an error: fits anywhere, reports nothing more."""
 
@@ -103,7 +129,18 @@ class ErrorType:
 
 
 Type = (
-    ScalarType | VectorType | RotType | FrameType | TransType | EventType | StringType | ArrayType | ErrorType
+    ScalarType
+    | VectorType
+    | RotType
+    | FrameType
+    | TransType
+    | EventType
+    | StringType
+    | ArrayType
+    | AggregateType
+    | MonitorType
+    | DynamicType
+    | ErrorType
 )
 
 TRUTH = ScalarType(DIMENSIONLESS)
@@ -113,6 +150,8 @@ TRANS = TransType()
 EVENT = EventType()
 STRING = StringType()
 ERROR = ErrorType()
+MONITOR = MonitorType()
+DYNAMIC = DynamicType()
 
 
 def is_pose(t: Type) -> bool:

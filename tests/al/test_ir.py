@@ -1,4 +1,4 @@
-"""Every IR class is produced by the checker and printed by format_program (JointTarget by hand)."""
+"""Every IR class that AL produces comes out of the checker and is printed by format_program."""
 
 from __future__ import annotations
 
@@ -36,7 +36,9 @@ END "everything"
 def test_every_ir_class_is_produced_by_the_checker() -> None:
     program = check_ok(EVERYTHING)
     seen = {type(x) for x in walk(program)}
-    assert seen == ir_classes() - {ir.JointTarget}
+    # JointTarget and the AML-only nodes come from the AML front end (tests/aml).
+    aml_only = {ir.JointTarget, ir.Aggregate, ir.Conditional, ir.MotionProfile, ir.Effect}
+    assert seen == ir_classes() - aml_only
 
 
 def test_the_ir_class_list_is_not_empty() -> None:

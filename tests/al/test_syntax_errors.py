@@ -62,7 +62,7 @@ def test_catalogue_examples_are_real_errors_through_check_text() -> None:
 def test_decimal_comma(text: str, written: str, column: int, hint: str) -> None:
     d = syntax_error(text)
     assert d.code == "E102"
-    assert d.message == f"'{written}' is not a number: AL writes decimals with a point"
+    assert d.message == f"'{written}' is not a number: decimals are written with a point"
     assert d.hint == hint
     assert (d.span.line, d.span.column, d.span.end_column) == (
         text.count("\n") + 1,

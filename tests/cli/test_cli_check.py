@@ -61,7 +61,7 @@ def test_a_syntax_error_exit_1(run_cli: Run, tmp_path: Path) -> None:
     path.write_text("{Abrir la mano}\nOPEN bhand TO 2,5 * pulgadas;\n", encoding="utf-8")
     proc = run_cli("check", str(path), expect=1)
     assert proc.stderr.splitlines() == [
-        f"{path}:2:15: error[E102]: '2,5' is not a number: AL writes decimals with a point",
+        f"{path}:2:15: error[E102]: '2,5' is not a number: decimals are written with a point",
         "2 | OPEN bhand TO 2,5 * pulgadas;",
         "  |               ^^^",
         "  hint: write 2.5",
@@ -79,10 +79,9 @@ def test_a_syntax_error_exit_1(run_cli: Run, tmp_path: Path) -> None:
         (lambda d: ["check", str(d / "notes.txt")], "cannot tell the language from the extension"),
         (lambda d: ["check", "--bogus", str(d / "clean.al")], "unrecognized arguments: --bogus"),
         (lambda d: ["check"], "the following arguments are required: FILE"),
-        (lambda d: ["check", "--dialect", "aml", str(d / "clean.al")], "AML front end is not available"),
         (lambda d: ["check", str(d / "latin1.al")], "cannot read"),
     ],
-    ids=["missing", "folder", "folder.al", "extension", "flag", "no-file", "aml", "not-utf8"],
+    ids=["missing", "folder", "folder.al", "extension", "flag", "no-file", "not-utf8"],
 )
 def test_usage_errors_exit_2(run_cli: Run, files: dict[str, Path], make, message: str) -> None:  # type: ignore[no-untyped-def]
     folder = files["clean"].parent

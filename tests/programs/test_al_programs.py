@@ -120,7 +120,7 @@ def test_seed_decimal_comma_as_written(monkeypatch: pytest.MonkeyPatch) -> None:
     assert not checked.ok
     assert render_all(checked.diagnostics, checked.sources) == (
         "tests/fixtures/seed_verbatim/03_sentencias_de_movimiento.al:6:15: error[E102]: "
-        "'2,5' is not a number: AL writes decimals with a point\n"
+        "'2,5' is not a number: decimals are written with a point\n"
         "6 | OPEN bhand TO 2,5 * pulgadas;\n"
         "  |               ^^^\n"
         "  hint: write 2.5"

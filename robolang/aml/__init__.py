@@ -1,0 +1,43 @@
+"""The AML front end: source text → syntax tree → checked IR, the same IR as AL."""
+
+from __future__ import annotations
+
+import gc
+from pathlib import Path
+
+from robolang.al import Checked
+from robolang.diagnostics import RobolangError
+from robolang.source import SourceFile
+
+#: The robot an AML program is checked for when none is named: the seed's AML is the RS-1's.
+DEFAULT_ROBOT = "rs1"
+
+
+def check_source(source: SourceFile, robot: str = DEFAULT_ROBOT, strict: bool = False) -> Checked:
+    """Parse and check one AML program for ``robot``."""
+    from robolang.aml.check import check_program
+    from robolang.aml.parser import parse_tree
+    from robolang.aml.transform import to_program
+
+    collecting = gc.isenabled()
+    gc.disable()  # as for AL: the front end's objects all stay alive until it returns
+    try:
+        try:
+            program = to_program(parse_tree(source), source)
+        except RobolangError as exc:
+            return Checked(None, exc.diagnostics, {source.name: source})
+        result = check_program(program, robot, (source.name,), strict)
+        return Checked(result.program, result.diagnostics, {source.name: source})
+    finally:
+        if collecting:
+            gc.enable()
+
+
+def check_text(text: str, name: str = "<input>", robot: str = DEFAULT_ROBOT, strict: bool = False) -> Checked:
+    """Check AML source given as a string."""
+    return check_source(SourceFile(name, text), robot, strict)
+
+
+def check_file(path: Path, robot: str = DEFAULT_ROBOT, strict: bool = False) -> Checked:
+    """Check an AML file; raises OSError/UnicodeDecodeError if it cannot be read."""
+    return check_source(SourceFile.read(path), robot, strict)

@@ -1,0 +1,88 @@
+"""Explains AML syntax errors in words (the rules follow AL's catalogue codes where they agree)."""
+
+from __future__ import annotations
+
+from lark import Lark
+from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+
+from robolang.diagnostics import Diagnostic, error
+from robolang.source import SourceFile, Span
+
+_READABLE = {
+    "NAME": "a name",
+    "NUMBER": "a number",
+    "STRING": "a string",
+    "SEMICOLON": "';'",
+    "LPAR": "'('",
+    "RPAR": "')'",
+    "COMMA": "','",
+    "COLON": "':'",
+    "EQ_SYM": "'='",
+    "MORETHAN": "'>'",
+    "LESSTHAN": "'<'",
+    "$END": "the end of the file",
+}
+_STATEMENT_WORDS = frozenset({"IF", "WHILE", "REPEAT", "BEGIN", "RETURN", "NAME", "LPAR"})
+
+
+def _point(source: SourceFile, line: int | None, column: int | None, length: int = 1) -> Span:
+    if not line or line < 1:
+        return source.end_span()
+    col = column or 1
+    return Span(source.name, line, col, line, col + max(length, 1))
+
+
+def explain(exc: UnexpectedInput, source: SourceFile, parser: Lark) -> Diagnostic:
+    """One Diagnostic for a Lark syntax error in an AML file."""
+    from robolang.aml.parser import KEYWORDS
+
+    if isinstance(exc, UnexpectedCharacters):
+        pos = exc.pos_in_stream or 0
+        ch = source.text[pos] if pos < len(source.text) else "?"
+        span = _point(source, exc.line, exc.column)
+        if ch == '"':
+            return error("E103", "AML strings use single quotes", span, hint="write 'text'")
+        if ch == "'":
+            return error(
+                "E105",
+                "a string that is never closed",
+                span,
+                hint="a string ends with ' on the same line; write '' for a quote inside it",
+            )
+        if ch in "{}":
+            return error("E103", f"unexpected character {ch!r}", span, hint="AML comments start with --")
+        return error("E103", f"unexpected character {ch!r}", span)
+    if not isinstance(exc, UnexpectedToken):
+        return error("E100", "unexpected end of the file", source.end_span())
+    tok = exc.token
+    at_end = tok.type == "$END"
+    span = source.end_span() if at_end else _point(source, tok.line, tok.column, len(tok.value))
+    acceptable = set(exc.accepts or exc.expected)
+    if tok.type in KEYWORDS and "NAME" in acceptable:
+        return error(
+            "E124",
+            "a reserved word cannot be used as a name",
+            span,
+            hint=f"'{tok.value}' is reserved; choose another name",
+        )
+    if "SEMICOLON" in acceptable and (tok.type in _STATEMENT_WORDS or tok.type in KEYWORDS or at_end):
+        if not (at_end and "END" in acceptable):
+            return error(
+                "E110",
+                "missing ';' at the end of the statement",
+                span,
+                hint="every AML statement ends with ';'",
+            )
+    if at_end and "END" in acceptable:
+        return error("E115", "SUBR or BEGIN without END", span, hint="close it with END;")
+    if "MORETHAN" in acceptable and "RPAR" not in acceptable and "COMMA" in acceptable:
+        return error("E136", "an aggregate '<' without its closing '>'", span, hint="write <a, b, c>")
+    if "RPAR" in acceptable and tok.type not in ("NAME", "NUMBER"):
+        return error("E116", "missing ')'", span, hint="close every '(' you open")
+    if {"NAME", "NUMBER"} <= acceptable:
+        return error("E117", "an expression is missing here", span)
+    expected = sorted({_READABLE.get(t, t) for t in acceptable})
+    found = "end of the file" if at_end else repr(tok.value)
+    if len(expected) > 6:
+        return error("E100", f"unexpected {found} here", span)
+    return error("E100", f"unexpected {found}; expected {', '.join(expected)}", span)

@@ -1,0 +1,91 @@
+"""What the AL and AML front ends share: Lark set-up, span conversion, diagnostic collection.
+
+Each dialect keeps its own grammar, syntax tree and checker; this module holds the few pieces
+that would otherwise be written twice: loading a grammar with case-insensitive keywords, turning
+Lark positions into :class:`~robolang.source.Span`, and a checker base that collects
+diagnostics and hands back an error-typed IR value so that one mistake does not cascade.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from typing import Any
+
+from lark import Lark, Token, Transformer
+from lark.tree import Meta
+
+from robolang.diagnostics import Diagnostic, error, warning
+from robolang.ir import nodes as ir, types as t
+from robolang.resources import grammar_path
+from robolang.source import SourceFile, Span
+
+
+def keyword_retyper(keywords: frozenset[str]) -> Callable[[Token], Token]:
+    """A lexer callback: a NAME spelt like a keyword (in any case) becomes that keyword.
+
+    A dictionary look-up per name; Lark's own case-insensitive string terminals cost a regular
+    expression match per name, which made lexing a third slower.
+    """
+
+    def retype(tok: Token) -> Token:
+        upper = tok.value.upper()
+        if upper in keywords:
+            tok.type = upper
+        return tok
+
+    return retype
+
+
+def load_grammar(name: str, keywords: frozenset[str], starts: Iterable[str]) -> Lark:
+    """The LALR parser of ``grammars/<name>.lark`` (its parse table is cached on disk)."""
+    return Lark.open(
+        str(grammar_path(name)),
+        parser="lalr",
+        lexer="basic",
+        propagate_positions=True,
+        maybe_placeholders=False,
+        lexer_callbacks={"NAME": keyword_retyper(keywords)},
+        start=list(starts),
+        cache=True,  # a pickled parse table in the temp folder, keyed by a hash of the grammar
+    )
+
+
+class SpanTransformer(Transformer[Token, Any]):
+    """A Lark transformer that knows its source file and makes spans of rules and tokens."""
+
+    def __init__(self, source: SourceFile) -> None:
+        super().__init__(visit_tokens=False)
+        self.source = source
+
+    def _span(self, meta: Meta) -> Span:
+        if getattr(meta, "empty", True):
+            return self.source.end_span()
+        return Span(self.source.name, meta.line, meta.column, meta.end_line, meta.end_column)
+
+    def _tok(self, tok: Token) -> Span:
+        line = tok.line or 1
+        col = tok.column or 1
+        return Span(self.source.name, line, col, tok.end_line or line, tok.end_column or col + len(tok))
+
+
+class Reporter:
+    """Collects a checker's diagnostics; ``error`` returns a value of the error type."""
+
+    def __init__(self) -> None:
+        self.diagnostics: list[Diagnostic] = []
+
+    def error(
+        self,
+        code: str,
+        message: str,
+        span: Span,
+        hint: str | None = None,
+        notes: tuple[tuple[Span, str], ...] = (),
+    ) -> ir.Const:
+        """Record an error; the returned constant has the error type, which fits anywhere."""
+        self.diagnostics.append(error(code, message, span, hint, notes))
+        return ir.Const(0.0, t.ERROR, "<error>", span)
+
+    def warn(self, code: str, message: str, span: Span, hint: str | None = None) -> None:
+        """Record a warning."""
+        self.diagnostics.append(warning(code, message, span, hint))

@@ -1,0 +1,1 @@
+"""Running the IR: evaluating expressions (and, later, executing statements on a robot)."""

@@ -1,0 +1,192 @@
+"""Evaluates IR expressions that need no robot: constants, algebra of frames, AML aggregates.
+
+This is the pure part of the executor: values are Python floats and strings, numpy arrays
+(a vector is shape (3,), a rotation (3, 3), a frame or trans (4, 4)) and tuples (AML
+aggregates). Everything is SI. Operations that need the cell (``force``, ``aml.qposition``,
+``⊗`` …) raise :class:`NeedsRobot`; the executor supplies them.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from typing import Any
+
+import numpy as np
+
+from robolang.ir import nodes as ir
+from robolang.spatial import rigid_inverse, rot_axis, rot_x, rot_y, rot_z
+from robolang.spatial.homogeneous import homogeneous
+
+Value = Any
+
+_GLOBALS: Mapping[str, Callable[[], Value]] = {
+    "nilrot": lambda: np.eye(3),
+    "niltrans": lambda: np.eye(4),
+    "station": lambda: np.eye(4),
+    "nilvect": lambda: np.zeros(3),
+    "nildeproach": lambda: np.zeros(3),
+    "xhat": lambda: np.array([1.0, 0.0, 0.0]),
+    "yhat": lambda: np.array([0.0, 1.0, 0.0]),
+    "zhat": lambda: np.array([0.0, 0.0, 1.0]),
+}
+
+
+class NeedsRobot(LookupError):
+    """The expression reads the robot or its sensors; only the executor can evaluate it."""
+
+
+class EvaluationError(ValueError):
+    """A value that the operation cannot take (a zero rotation axis, an index out of range …)."""
+
+
+def _aggregate_op(op: Callable[[Value, Value], Value]) -> Callable[[Value, Value], Value]:
+    """AML arithmetic: element-wise on aggregates of equal size, a number broadcast over one."""
+
+    def apply(a: Value, b: Value) -> Value:
+        if isinstance(a, tuple) and isinstance(b, tuple):
+            if len(a) != len(b):
+                raise EvaluationError(f"aggregates of {len(a)} and {len(b)} elements")
+            return tuple(apply(x, y) for x, y in zip(a, b, strict=True))
+        if isinstance(a, tuple):
+            return tuple(apply(x, b) for x in a)
+        if isinstance(b, tuple):
+            return tuple(apply(a, y) for y in b)
+        return op(a, b)
+
+    return apply
+
+
+def _euler_rot(angles: Value) -> Value:
+    """AML's EULERROT(<a, b, c>), degrees: a about x, then b about y, then c about z (fixed axes)."""
+    a, b, c = (math.radians(float(v)) for v in angles)
+    return rot_z(c) @ rot_y(b) @ rot_x(a)
+
+
+def _aml_vector(position: Value, scale: float) -> Value:
+    if not isinstance(position, tuple | np.ndarray) or len(position) != 3:
+        raise EvaluationError("a frame's position has three coordinates <x, y, z>")
+    return np.array([float(v) for v in position]) * scale
+
+
+def _aml_dot(a: Value, b: Value) -> Value:
+    if isinstance(a, np.ndarray) and isinstance(b, np.ndarray) and a.shape == b.shape == (4, 4):
+        return a @ b
+    if isinstance(a, tuple) and isinstance(b, tuple):
+        return sum(float(x) * float(y) for x, y in zip(a, b, strict=True))
+    raise EvaluationError("DOT composes two frames or multiplies two aggregates")
+
+
+def _item(value: Value, *indices: Value) -> Value:
+    for i in indices:
+        k = int(i)
+        if not isinstance(value, tuple) or not 1 <= k <= len(value):
+            raise EvaluationError(f"index {k} outside the aggregate")
+        value = value[k - 1]
+    return value
+
+
+_FUNCTIONS: Mapping[str, Callable[..., Value]] = {
+    "vector": lambda x, y, z: np.array([x, y, z], dtype=float),
+    "rot": lambda axis, angle: rot_axis(axis, angle),
+    "frame": lambda r, p: homogeneous(r, p),
+    "trans": lambda r, p: homogeneous(r, p),
+    "mul": lambda a, b: a * b,
+    "div": lambda a, b: a / b,
+    "add": lambda a, b: a + b,
+    "sub": lambda a, b: a - b,
+    "neg": lambda a: -a,
+    "mul_sv": lambda s, v: s * v,
+    "mul_vs": lambda v, s: v * s,
+    "div_vs": lambda v, s: v / s,
+    "add_v": lambda a, b: a + b,
+    "sub_v": lambda a, b: a - b,
+    "neg_v": lambda a: -a,
+    "cross": lambda a, b: np.cross(a, b),
+    "dot": lambda a, b: float(np.dot(a, b)),
+    "norm": lambda v: float(np.linalg.norm(v)),
+    "abs": abs,
+    "rot_mul_rot": lambda a, b: a @ b,
+    "rot_mul_v": lambda r, v: r @ v,
+    "rot_inv": lambda r: r.T,
+    "pose_mul_pose": lambda a, b: a @ b,
+    "pose_mul_v": lambda t, v: t[:3, :3] @ v + t[:3, 3],
+    "pose_add_v": lambda t, v: homogeneous(t[:3, :3], t[:3, 3] + v),
+    "pose_sub_v": lambda t, v: homogeneous(t[:3, :3], t[:3, 3] - v),
+    "v_add_pose": lambda v, t: homogeneous(t[:3, :3], t[:3, 3] + v),
+    "pose_inv": rigid_inverse,
+    "arrow": lambda a, b: rigid_inverse(a) @ b,
+    "v_wrt": lambda v, t: t[:3, :3] @ v,
+    "rot_wrt": lambda r, t: t[:3, :3] @ r,
+    "pose_wrt": lambda a, t: t @ a,
+    "pos": lambda t: t[:3, 3].copy(),
+    "orient": lambda t: t[:3, :3].copy(),
+    "sin": math.sin,
+    "cos": math.cos,
+    "tan": math.tan,
+    "asin": math.asin,
+    "acos": math.acos,
+    "atan2": math.atan2,
+    "sqrt": math.sqrt,
+    "exp": math.exp,
+    "log": math.log,
+    "aml.eulerrot": _euler_rot,
+    "aml.vector": _aml_vector,
+    "aml.dot": _aml_dot,
+    "aml.item": _item,
+    "aml.add": _aggregate_op(lambda a, b: a + b),
+    "aml.sub": _aggregate_op(lambda a, b: a - b),
+    "aml.mul": _aggregate_op(lambda a, b: a * b),
+    "aml.div": _aggregate_op(lambda a, b: a / b),
+}
+
+
+def evaluate(expr: ir.Expr, env: Mapping[int, Value] | None = None) -> Value:
+    """The value of ``expr``; ``env`` maps variable uids to values."""
+    env = env or {}
+    if isinstance(expr, ir.Const):
+        return expr.value
+    if isinstance(expr, ir.Global):
+        make = _GLOBALS.get(expr.name)
+        if make is None:
+            raise NeedsRobot(expr.name)
+        return make()
+    if isinstance(expr, ir.Var):
+        if expr.uid not in env:
+            raise EvaluationError(f"'{expr.name}' has no value yet")
+        return env[expr.uid]
+    if isinstance(expr, ir.Aggregate):
+        return tuple(evaluate(i, env) for i in expr.items)
+    if isinstance(expr, ir.Conditional):
+        return evaluate(expr.then if evaluate(expr.condition, env) else expr.else_, env)
+    if isinstance(expr, ir.Apply):
+        fn = _FUNCTIONS.get(expr.fn)
+        if fn is None:
+            raise NeedsRobot(expr.fn)
+        return fn(*(evaluate(a, env) for a in expr.args))
+    raise NeedsRobot(type(expr).__name__)
+
+
+def assignments(program: ir.Program) -> dict[str, Value]:
+    """Run a program's top-level assignments that need no robot; variable name → value.
+
+    Used to compare what programs compute (e.g. the seed's AL and AML frames); statements
+    that need the cell are skipped.
+    """
+    env: dict[int, Value] = {}
+    names: dict[str, Value] = {}
+
+    def run(body: tuple[ir.Stmt, ...]) -> None:
+        for stmt in body:
+            if isinstance(stmt, ir.Block):
+                run(stmt.body)
+            elif isinstance(stmt, ir.Assign) and isinstance(stmt.target, ir.Var):
+                try:
+                    value = evaluate(stmt.value, env)
+                except NeedsRobot:
+                    continue
+                env[stmt.target.uid] = value
+                names[stmt.target.name] = value
+
+    run(program.body)
+    return names
