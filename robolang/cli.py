@@ -17,13 +17,11 @@ import traceback
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, NoReturn
 
-import numpy as np
-
 from robolang import __version__
-from robolang.spatial.types import FloatArray
 
 if TYPE_CHECKING:
     from robolang.kinematics.robot import Robot
+    from robolang.spatial.types import FloatArray
 
 EXIT_OK = 0
 EXIT_PROGRAM_ERROR = 1
@@ -95,6 +93,8 @@ def _clean(x: float, digits: int = 9) -> float:
 
 
 def _matrix_mm(t: FloatArray) -> list[list[float]]:
+    import numpy as np
+
     out = np.array(t, dtype=float)
     out[:3, 3] *= 1000.0
     return [[_clean(v) for v in row] for row in out]
@@ -174,6 +174,8 @@ def _cmd_urdf(args: argparse.Namespace) -> int:
 
 
 def _target_from_args(args: argparse.Namespace) -> FloatArray:
+    import numpy as np
+
     from robolang.spatial.homogeneous import homogeneous
     from robolang.spatial.representations import euler_zyz_to_rot, rpy_to_rot
     from robolang.spatial.validate import require_rigid_transform
@@ -202,6 +204,8 @@ def _config_json(cfg: object) -> dict[str, str | None]:
 
 
 def _cmd_ik(args: argparse.Namespace) -> int:
+    import numpy as np
+
     from robolang.kinematics.ik import ArmConfig, IKStatus
 
     robot = _load_robot(args.robot)
@@ -310,7 +314,7 @@ def _cmd_check(args: argparse.Namespace) -> int:
         if args.ir and checked.program is not None and not args.json:
             from robolang.ir.format import format_program
 
-            print(format_program(checked.program), end="")
+            print(format_program(checked.program), end="", flush=True)
         if not args.json:
             status = "ok" if not errors else f"{errors} error{'s' if errors != 1 else ''}"
             extra = f", {warnings} warning{'s' if warnings != 1 else ''}" if warnings else ""

@@ -8,7 +8,10 @@ diagnostics and hands back an error-typed IR value so that one mistake does not 
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+import contextlib
+import gc
+import sys
+from collections.abc import Callable, Iterable, Iterator
 from typing import Any
 
 from lark import Lark, Token, Transformer
@@ -89,3 +92,44 @@ class Reporter:
     def warn(self, code: str, message: str, span: Span, hint: str | None = None) -> None:
         """Record a warning."""
         self.diagnostics.append(warning(code, message, span, hint))
+
+
+#: How deep the front ends may recurse (nested blocks, long operator chains). Python's default
+#: of 1000 made a 500-term sum an internal error; much deeper would risk the C stack.
+RECURSION_LIMIT = 6000
+
+
+class TooDeep(Exception):
+    """The program is nested more deeply than the front end can follow."""
+
+
+@contextlib.contextmanager
+def front_end_pass() -> Iterator[None]:
+    """Run a parse-and-check with the garbage collector paused and a higher recursion limit.
+
+    A front end allocates many small objects that all stay alive until it returns, so the
+    cyclic collector only costs time (up to half of it on long programs). A RecursionError
+    becomes :class:`TooDeep`, which the caller reports as a diagnostic.
+    """
+    collecting = gc.isenabled()
+    limit = sys.getrecursionlimit()
+    gc.disable()
+    sys.setrecursionlimit(max(limit, RECURSION_LIMIT))
+    try:
+        yield
+    except RecursionError:
+        raise TooDeep from None
+    finally:
+        sys.setrecursionlimit(limit)
+        if collecting:
+            gc.enable()
+
+
+def too_deep(source: SourceFile) -> Diagnostic:
+    """E190: the diagnostic for a program nested beyond :data:`RECURSION_LIMIT`."""
+    return error(
+        "E190",
+        "the program is nested too deeply to check",
+        Span(source.name, 1, 1, 1, 2),
+        hint="split long expressions and deeply nested blocks into smaller pieces",
+    )

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
-import gc
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from robolang.diagnostics import Diagnostic
+from robolang.frontend import TooDeep, front_end_pass, too_deep
 from robolang.ir import nodes as ir
 from robolang.source import SourceFile
 
@@ -30,19 +31,24 @@ def check_source(source: SourceFile, strict: bool = False, allow_outside: bool =
     from robolang.al.check import check_program
     from robolang.al.loader import load
 
-    # A front end allocates many small objects that all stay alive until it returns, so the
-    # cyclic garbage collector only costs time here (up to half of it on long programs).
-    collecting = gc.isenabled()
-    gc.disable()
     try:
-        loaded = load(source, allow_outside=allow_outside)
-        if loaded.program is None or any(d.is_error for d in loaded.diagnostics):
-            return Checked(None, tuple(loaded.diagnostics), loaded.sources)
-        result = check_program(loaded.program, tuple(loaded.sources), strict, loaded.diagnostics)
-        return Checked(result.program, result.diagnostics, loaded.sources)
-    finally:
-        if collecting:
-            gc.enable()
+        with front_end_pass():
+            loaded = load(source, allow_outside=allow_outside)
+            if loaded.program is None or any(d.is_error for d in loaded.diagnostics):
+                return Checked(None, _by_position(loaded.diagnostics), loaded.sources)
+            result = check_program(loaded.program, tuple(loaded.sources), strict, loaded.diagnostics)
+            return Checked(result.program, _by_position(result.diagnostics), loaded.sources)
+    except TooDeep:
+        return Checked(None, (too_deep(source),), {source.name: source})
+
+
+def _by_position(diagnostics: Iterable[Diagnostic]) -> tuple[Diagnostic, ...]:
+    """Diagnostics in reading order: by file (in the order first seen), line, column."""
+    items = list(diagnostics)
+    files: dict[str, int] = {}
+    for d in items:
+        files.setdefault(d.span.file, len(files))
+    return tuple(sorted(items, key=lambda d: (files[d.span.file], d.span.line, d.span.column)))
 
 
 def check_text(text: str, name: str = "<input>", strict: bool = False) -> Checked:

@@ -179,15 +179,18 @@ def _err_t(ty: t.Type) -> bool:
 
 
 def _mul_dims(a: Dim | None, b: Dim | None) -> Dim | None:
-    if a is None and b is None:
+    # An operand of open dimension (a literal 0, or a plain SCALAR not yet assigned a dimension)
+    # leaves the product open too: fixing it as dimensionless rejected ALGOL-layout programs
+    # whose procedures use a variable before the main body assigns it.
+    if a is None or b is None:
         return None
-    return (a or DIMENSIONLESS) * (b or DIMENSIONLESS)
+    return a * b
 
 
 def _div_dims(a: Dim | None, b: Dim | None) -> Dim | None:
-    if a is None and b is None:
+    if a is None or b is None:
         return None
-    return (a or DIMENSIONLESS) / (b or DIMENSIONLESS)
+    return a / b
 
 
 def _unify(a: Dim | None, b: Dim | None) -> tuple[bool, Dim | None]:
@@ -585,7 +588,7 @@ class Checker(Reporter):
                     target.span,
                     hint=f"from here on '{target.name}' is this variable; the axis is {sym.const.name}",
                 )
-            elif isinstance(sym, UnitSym):
+            elif isinstance(sym, UnitSym) and len(key) > 3:  # n, s, m, g, min … are common names
                 self.warn(
                     "W203",
                     f"the new variable '{target.name}' hides the unit {target.name}",
@@ -629,6 +632,7 @@ class Checker(Reporter):
 
     def _implicit(self, target: n.Name, value_type: t.Type) -> ir.Var | None:
         if self.strict:
+            self._declare_silently(target, value_type)
             self.error(
                 "E201",
                 f"'{target.name}' is not declared (--strict forbids declaring by assignment)",
@@ -648,6 +652,12 @@ class Checker(Reporter):
         scope.implicit.append(sym)
         self._index_name(target.name.lower())
         return sym.ref(target.span)
+
+    def _declare_silently(self, target: n.Name, value_type: t.Type) -> None:
+        """After E201, declare the name anyway so that its uses do not report it again."""
+        scope = self._implicit_scope()
+        sym = VarSym(target.name, next(self._uids), value_type, target.span, self._owner(), implicit=True)
+        scope.names[target.name.lower()] = sym
 
     def _decl_hint(self, ty: t.Type) -> str:
         """How to declare a variable of type ``ty`` (``DISTANCE SCALAR``, ``FRAME``, …)."""
@@ -724,6 +734,7 @@ class Checker(Reporter):
         step = self.expr(stmt.step)
         until = self.expr(stmt.until)
         dim: Dim | None = None
+        fixed_by = "start"
         for part, what in ((start, "start"), (step, "STEP"), (until, "UNTIL")):
             if _err_t(part.type):
                 continue
@@ -732,13 +743,17 @@ class Checker(Reporter):
                     "E309", f"the {what} of a FOR must be a scalar, not {_a(_kind(part.type))}", part.span
                 )
                 continue
+            before = dim
             ok, dim = _unify(dim, _dim_of(part.type))
             if not ok:
                 self.error(
                     "E301",
-                    f"the {what} of this FOR is {_a(_kind(part.type))}, the start {_dim_phrase(dim)} SCALAR",
+                    f"the {what} of this FOR is {_a(_kind(part.type))}, but its {fixed_by} is "
+                    f"{_dim_phrase(dim)}",
                     part.span,
                 )
+            elif before is None and dim is not None:
+                fixed_by = what
         declared = self.lookup(stmt.var.key)
         if isinstance(declared, VarSym) and not isinstance(declared.type, t.ScalarType | t.ErrorType):
             self.error(
@@ -793,7 +808,16 @@ class Checker(Reporter):
         return [ir.Case(selector, tuple(arms), stmt.span)]
 
     def stmt_cobegin(self, stmt: n.Cobegin) -> list[ir.Stmt]:
-        return [ir.Cobegin(tuple(self.stmts(b) for b in stmt.branches), stmt.span)]
+        for b in stmt.branches:
+            if isinstance(b, _DECLARATIONS) and not isinstance(b, n.Empty):
+                self.error(
+                    "E419",
+                    "a declaration cannot be a COBEGIN branch",
+                    b.span,
+                    hint="declare before COBEGIN, or make the branch a BEGIN … END block",
+                )
+        branches = [b for b in stmt.branches if not isinstance(b, _DECLARATIONS)]
+        return [ir.Cobegin(tuple(self.stmts(b) for b in branches), stmt.span)]
 
     def stmt_labelled(self, stmt: n.Labelled) -> list[ir.Stmt]:
         if not isinstance(stmt.stmt, n.Monitor):
@@ -948,6 +972,33 @@ class Checker(Reporter):
             if sym.result is not None:
                 self.warn("W404", f"the value returned by '{sym.name}' is not used", call.span)
             return [ir.CallProc(sym.uid, sym.name, args, stmt.span)]
+        if stmt.bare:
+            if (
+                sym is None
+                and self._did_you_mean(
+                    call.name,
+                    [k for sc in self.scopes for k, v in sc.names.items() if isinstance(v, ProcSym)],
+                )
+                is None
+            ):
+                close = difflib.get_close_matches(call.name.upper(), sorted(KEYWORDS), n=1, cutoff=0.75)
+                self.error(
+                    "E134",
+                    f"'{call.name}' alone is not a statement",
+                    call.name_span,
+                    hint=f"did you mean {close[0]}?"
+                    if close
+                    else "assign it (x ← value) or call a procedure",
+                )
+                return []
+            if sym is not None:
+                self.error(
+                    "E134",
+                    f"'{call.name}' is not a procedure; a name alone is not a statement",
+                    call.name_span,
+                    hint="assign it (x ← value) or call a procedure",
+                )
+                return []
         if call.name.upper() in FUNCTIONS:
             self.error(
                 "E414",
@@ -1022,11 +1073,31 @@ class Checker(Reporter):
         arm = self._device(stmt.device, ("arm", "hand"), "STOP", "barm", as_arm=True)
         return [] if arm is None else [ir.Stop(arm, stmt.span)]
 
-    def _frame_var(self, expr: n.Expr, what: str, allow_arm: bool) -> ir.Var | ir.Device | None:
+    def _frame_var(self, expr: n.Expr, what: str, allow_arm: bool) -> ir.Var | ir.Element | ir.Device | None:
+        """A FRAME variable (or element of a FRAME array), or an arm when ``allow_arm``.
+
+        Only FRAMEs are located things that can be moved and affixed; a TRANS is a relation.
+        """
+        if isinstance(expr, n.Index):
+            sym = self.lookup(expr.name.lower())
+            if (
+                isinstance(sym, VarSym)
+                and isinstance(sym.type, t.ArrayType)
+                and isinstance(sym.type.element, t.FrameType)
+            ):
+                return self._element(sym, expr)
         if isinstance(expr, n.Name):
             sym = self.lookup(expr.name.lower())
-            if isinstance(sym, VarSym) and t.is_pose(sym.type):
+            if isinstance(sym, VarSym) and isinstance(sym.type, t.FrameType):
                 return sym.ref(expr.span)
+            if isinstance(sym, VarSym) and isinstance(sym.type, t.TransType):
+                self.error(
+                    "E416",
+                    f"{what}: '{expr.name}' is a TRANS, a relation; only a FRAME can be moved or affixed",
+                    expr.span,
+                    hint=f"declare it FRAME {expr.name}",
+                )
+                return None
             if isinstance(sym, DeviceSym) and sym.info.kind == "arm":
                 if allow_arm:
                     return ir.Device(sym.info.name, "arm", t.FRAME, expr.span)
@@ -1061,29 +1132,23 @@ class Checker(Reporter):
                 stmt.span,
                 hint="say which you mean; the historical default is uncertain",
             )
-        if not isinstance(child, ir.Var) or parent is None:
+        if not isinstance(child, ir.Var | ir.Element) or parent is None:
             return []
         return [ir.Affix(child, parent, at, stmt.mode == "RIGIDLY", stmt.span)]
 
     def stmt_unfix(self, stmt: n.Unfix) -> list[ir.Stmt]:
         child = self._frame_var(stmt.child, "UNFIX", allow_arm=False)
         parent = self._frame_var(stmt.parent, "UNFIX … FROM", allow_arm=True)
-        if not isinstance(child, ir.Var) or parent is None:
+        if not isinstance(child, ir.Var | ir.Element) or parent is None:
             return []
         return [ir.Unfix(child, parent, stmt.span)]
 
     # ---- MOVE ---------------------------------------------------------------------------
     def stmt_move(self, stmt: n.Move) -> list[ir.Stmt]:
-        subject = (
-            self._frame_var(stmt.subject, "MOVE", allow_arm=True)
-            if not (
-                isinstance(stmt.subject, n.Name)
-                and isinstance(self.lookup(stmt.subject.name.lower()), DeviceSym)
-                and DEVICES[stmt.subject.name.lower()].kind == "hand"
-            )
-            else None
-        )
-        if subject is None and isinstance(stmt.subject, n.Name) and stmt.subject.name.lower() in DEVICES:
+        named = self.lookup(stmt.subject.name.lower()) if isinstance(stmt.subject, n.Name) else None
+        is_hand = isinstance(named, DeviceSym) and named.info.kind == "hand"
+        subject = None if is_hand else self._frame_var(stmt.subject, "MOVE", allow_arm=True)
+        if is_hand and isinstance(stmt.subject, n.Name):
             self.error(
                 "E401",
                 f"a hand is not moved with MOVE: write OPEN {stmt.subject.name} TO width or "
@@ -1097,7 +1162,7 @@ class Checker(Reporter):
             self.motion_depth -= 1
         return [] if move is None else [ir.MoveStmt(move, stmt.span)]
 
-    def _move(self, stmt: n.Move, subject: ir.Var | ir.Device | None) -> ir.Move | None:
+    def _move(self, stmt: n.Move, subject: ir.Var | ir.Element | ir.Device | None) -> ir.Move | None:
         target = self.expr(stmt.target)
         if not _err_t(target.type) and not t.is_pose(target.type):
             self.error(
@@ -1186,6 +1251,14 @@ class Checker(Reporter):
                             hint="e.g. -2*zhat*inches/seconds",
                         )
                     continue
+            if (
+                isinstance(item, n.Binary)
+                and isinstance(item.left, n.Name)
+                and item.left.name.upper() in ("DURATION", "VELOCITY")
+                and item.op == "="
+            ):
+                self.error("E406", f"{item.left.name.upper()} is given twice for this VIA point", item.span)
+                continue
             self.error("E403", "a WHERE item is DURATION = time or VELOCITY = vector", item.span)
         return ir.ViaPoint(pose, duration, velocity, point.span)
 
@@ -1224,8 +1297,15 @@ class Checker(Reporter):
             value = self.expect_scalar(
                 first.right, FORCE if kind == "force" else TORQUE, f"WITH {kind.upper()}(…) ="
             )
-            forces.append(ir.ForceSpec(kind, axis, value, clause.span))
+            key = f"{kind.upper()}({axis.name})" if isinstance(axis, ir.Global) else None
+            if key is None or self._once(key, clause.span, seen):
+                forces.append(ir.ForceSpec(kind, axis, value, clause.span))
             self._no_rest(rest, kind.upper())
+            return
+        if isinstance(first, n.Binary) and isinstance(first.left, n.Name) and first.op in ("<", ">", "<>"):
+            word = first.left.name.upper()
+            takes = "'=', '≤' or '≥'" if word == "DURATION" else "'='"
+            self.error("E403", f"{word} takes {takes}, not '{first.op}'", first.op_span)
             return
         if not (
             isinstance(first, n.Binary) and first.op in ("=", "<=", ">=") and isinstance(first.left, n.Name)
@@ -1331,6 +1411,14 @@ class Checker(Reporter):
             if ty.dim is None or ty.dim == LENGTH:
                 return ir.Deproach(value, "offset", node.span)
             if ty.dim == DIMENSIONLESS:
+                if not _is_unit_direction(value):
+                    self.warn(
+                        "W302",
+                        f"{word} is a vector without a unit: it is taken as a direction, and the motion goes "
+                        "3 inches along it whatever its length",
+                        node.span,
+                        hint="give the distance a unit, e.g. 5*zhat*inches",
+                    )
                 return ir.Deproach(value, "direction", node.span)
         self.error(
             "E302",
@@ -1342,11 +1430,24 @@ class Checker(Reporter):
 
     def _axis(self, node: n.Expr, what: str) -> ir.Expr:
         axis = self.expr(node)
-        if not _err_t(axis.type) and not isinstance(axis.type, t.VectorType):
+        return self._check_axis(axis, node, f"{what}(axis)")
+
+    def _check_axis(self, axis: ir.Expr, node: n.Expr, what: str) -> ir.Expr:
+        """An axis is a direction: a VECTOR without dimension, and not the zero vector."""
+        if _err_t(axis.type):
+            return axis
+        if not isinstance(axis.type, t.VectorType):
             return self.error(
-                "E302",
-                f"{what}(axis) needs a VECTOR axis such as Z or xhat, not {_a(_kind(axis.type))}",
+                "E302", f"{what} needs a VECTOR axis such as Z or xhat, not {_a(_kind(axis.type))}", node.span
+            )
+        if isinstance(axis, ir.Global) and axis.name in ("nilvect", "nildeproach"):
+            return self.error("E302", f"{what} needs a direction; the zero vector has none", node.span)
+        if axis.type.dim not in (None, DIMENSIONLESS):
+            return self.error(
+                "E301",
+                f"{what} is a direction, without dimension, not {_a(_kind(axis.type))}",
                 node.span,
+                hint="write the axis alone: Z, xhat, or a unit vector",
             )
         return axis
 
@@ -1422,10 +1523,8 @@ class Checker(Reporter):
             words = [k for sc in self.scopes for k, v in sc.names.items() if isinstance(v, ProcSym)]
             words += ["PRINT", "PROMPT", "ABORT"]
             default = f"declare it: PROCEDURE {name}(…); …"
-        elif what == "name":  # a misspelt keyword only when no name is close
+        elif what == "name":
             words = self._visible_names()
-            if self._did_you_mean(name, words) is None:
-                words = list(KEYWORDS)
             default = "declare it, or assign it first"
         else:
             kind = what.upper()
@@ -1549,6 +1648,11 @@ class Checker(Reporter):
         pa, pb = t.is_pose(a), t.is_pose(b)
         ra, rb = isinstance(a, t.RotType), isinstance(b, t.RotType)
         da, db = _dim_of(a), _dim_of(b)
+        if op in ("*", "/", "."):
+            # A literal 0 times a unit has that unit's dimension (0*inches is a distance); an
+            # open variable keeps the product open (see _mul_dims).
+            da = DIMENSIONLESS if da is None and isinstance(left, ir.Const) else da
+            db = DIMENSIONLESS if db is None and isinstance(right, ir.Const) else db
         if op in _RELATIONS:
             if (sa and sb) or (op in ("=", "<>") and va and vb):
                 ok, _ = _unify(da, db)
@@ -1738,6 +1842,8 @@ class Checker(Reporter):
                 return ir.Const(0.0, t.ERROR, "", span)
             if not isinstance(types[0], t.VectorType):
                 return bad(0, "an axis VECTOR (X, Y, Z, xhat, …)")
+            if _err_t(self._check_axis(args[0], node.args[0], "ROT's axis").type):
+                return ir.Const(0.0, t.ERROR, "", span)
             if not isinstance(types[1], t.ScalarType) or not _unify(types[1].dim, ANGLE)[0]:
                 if isinstance(types[1], t.ScalarType) and types[1].dim == DIMENSIONLESS:
                     return self.error(
@@ -1948,6 +2054,18 @@ def _declared_here(sym: VarSym) -> tuple[tuple[Span, str], ...]:
     if sym.span.file == "<prelude>":
         return ()
     return ((sym.span, f"'{sym.name}' declared here"),)
+
+
+def _is_unit_direction(value: ir.Expr) -> bool:
+    """An evidently unit vector: an axis, its negation, an axis WRT a frame, UNIT(v), AXIS(r)."""
+    if isinstance(value, ir.Global):
+        return value.name in ("xhat", "yhat", "zhat")
+    if isinstance(value, ir.Apply):
+        if value.fn in ("unit", "rot_axis"):
+            return True
+        if value.fn in ("neg_v", "v_wrt", "rot_mul_v"):
+            return _is_unit_direction(value.args[0] if value.fn != "rot_mul_v" else value.args[1])
+    return False
 
 
 def _deletions(word: str) -> set[str]:

@@ -475,10 +475,11 @@ class Return:
 
 @dataclass(frozen=True, slots=True)
 class CallStmt:
-    """``name(args)`` as a statement: a procedure call."""
+    """``name(args)`` as a statement: a procedure call (``bare``: written without parentheses)."""
 
     call: Call
     span: Span = field(default=NO_SPAN, compare=False, repr=False)
+    bare: bool = field(default=False, compare=False)
 
 
 @dataclass(frozen=True, slots=True)

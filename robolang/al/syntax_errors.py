@@ -128,11 +128,6 @@ CATALOGUE: dict[str, tuple[str, str | None, tuple[str, ...]]] = {
     ),
     "E128": ("missing ']'", None, ("x <- a[1", "SCALAR ARRAY a[1:3;")),
     "E129": ("unclosed '|' (magnitude bars)", None, ("x <- |v", "x <- |v + w;")),
-    "E134": (
-        "a name alone is not a statement",
-        "assign it (x ← value) or call a procedure (p(…))",
-        ("a", "a;", "BEGIN a END", "x1 <- 1; grasp; x1 <- 2"),
-    ),
     "E135": (
         "only a MOVE takes WITH and VIA clauses",
         "end this statement with ';' and start the next one (or move the clause to a MOVE)",
@@ -263,7 +258,7 @@ def _explain_program(exc: UnexpectedInput, source: SourceFile, parser: Lark) -> 
     # (MOVE barm TOO …), or a statement starts with a word close to a statement keyword (MOEV …).
     word_hint = None
     if tok.type == "NAME":
-        word_hint = _keyword_hint(tok.value, acceptable)
+        word_hint = _keyword_hint(tok.value, acceptable, 0.75)
     if word_hint is None and prev is not None and prev.type == "NAME":
         start_of_statement = len(before) < 2 or before[-2].type in _STATEMENT_BOUNDARY
         hint = _keyword_hint(prev.value, _STATEMENT_STARTS, 0.75) if start_of_statement else None
@@ -271,14 +266,21 @@ def _explain_program(exc: UnexpectedInput, source: SourceFile, parser: Lark) -> 
             where = _point(source, prev.line or 1, prev.column or 1, len(prev.value))
             return error("E131", f"{prev.value!r} is not a keyword of AL", where, hint=hint)
     label, exact = _match_catalogue(exc, parser)
-    if (not exact or label in _REFINE) and (refined := _refine(exc, acceptable)) is not None:
-        label = refined
+    if not exact or label in _REFINE:
+        refined = _refine(exc, acceptable)
+        if refined is not None:
+            label = refined
+        elif label in _REFINE:
+            label = None  # the example was about another statement's missing keyword
     if label is None and at_end:
         for closer, code in (("END", "E115"), ("COEND", "E125"), ("UNTIL", "E126")):
             if closer in acceptable:
                 label = code
                 break
-    if label is None and "SEMICOLON" in acceptable and tok.type in _STATEMENT_STARTS:
+    starts_statement = tok.type in _STATEMENT_STARTS or (
+        tok.type == "NAME" and after is not None and after.type in ("ASSIGN", "LPAR", "LSQB", "COLON")
+    )
+    if label is None and "SEMICOLON" in acceptable and starts_statement and word_hint is None:
         label = "E110"
     if label is None and {"NAME", "NUMBER", "LPAR"} <= acceptable and not {"SEMICOLON", "$END"} & acceptable:
         label = "E117"  # an operand was expected: OPEN bhand TO <end of file>
@@ -434,7 +436,10 @@ def _signatures(parser: Lark) -> tuple[tuple[str, object, frozenset[str], str], 
     """Where each catalogue example fails: (code, LALR state, acceptable terminals, token type)."""
     out = []
     for code, (_, _, examples) in CATALOGUE.items():
-        for text in examples:
+        # LALR states differ for the first statement of a list and the later ones, and inside a
+        # block: each example is also tried after another statement, at top level and in a block.
+        variants = [v for text in examples for v in (text, "z_ <- 0; " + text, "BEGIN z_ <- 0; " + text)]
+        for text in variants:
             try:
                 parser.parse(text, start="start")
             except UnexpectedToken as ut:
@@ -446,26 +451,32 @@ def _signatures(parser: Lark) -> tuple[tuple[str, object, frozenset[str], str], 
 
 
 #: Labels that describe the unexpected token itself: they only match on the same token type.
-_STRICT = frozenset({"E113", "E114", "E124", "E127", "E134"})
+_STRICT = frozenset({"E113", "E114", "E124", "E127"})
 
 
 def _match_catalogue(exc: UnexpectedInput, parser: Lark) -> tuple[str | None, bool]:
     """The catalogue label whose examples fail in the same parser state.
 
-    This is Lark's ``match_examples`` reimplemented: Lark's also compares stack depths, which
-    differ inside nested blocks, and its debug logging breaks on Lark 1.3 when two examples
-    share a state with different lookaheads.
+    This is Lark's ``match_examples`` reimplemented: Lark's also compares stack depths and the
+    acceptable tokens, which both depend on how deep in blocks the error is (END is acceptable
+    inside BEGIN, the end of the file outside), and its debug logging breaks on Lark 1.3 when
+    two examples share a state with different lookaheads. Here the LALR state and the token
+    decide; equal acceptable sets are preferred.
     """
     if not isinstance(exc, UnexpectedToken) or exc.state is None:
         return None, False
     position = exc.state.position
     accepts = frozenset(exc.accepts or exc.expected)
-    fallback = None
+    exact = fallback = None
     for code, state, ex_accepts, token_type in _signatures(parser):
-        if state != position or ex_accepts != accepts:
+        if state != position:
             continue
         if token_type == exc.token.type:
-            return code, True
-        if code not in _STRICT:
-            fallback = fallback or code
+            if ex_accepts == accepts:
+                return code, True
+            exact = exact or code
+        elif code not in _STRICT and (fallback is None or ex_accepts == accepts):
+            fallback = code
+    if exact is not None:
+        return exact, True
     return fallback, False

@@ -398,6 +398,12 @@ class AlTransformer(SpanTransformer):
         return n.CallStmt(call, call.span)
 
     @v_args(meta=True)
+    def name_stmt(self, meta: Meta, children: list[Any]) -> n.CallStmt:
+        head = children[0]
+        span = self._span(meta)
+        return n.CallStmt(n.Call(str(head), (), span, self._tok(head)), span, bare=True)
+
+    @v_args(meta=True)
     def require(self, meta: Meta, children: list[Any]) -> n.Require:
         path = next(t for t in _tokens(children) if t.type == "STRING")
         return n.Require(_unquote(path), self._span(meta))

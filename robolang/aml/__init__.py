@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-import gc
 from pathlib import Path
 
 from robolang.al import Checked
 from robolang.diagnostics import RobolangError
+from robolang.frontend import TooDeep, front_end_pass, too_deep
 from robolang.source import SourceFile
 
 #: The robot an AML program is checked for when none is named: the seed's AML is the RS-1's.
@@ -19,18 +19,17 @@ def check_source(source: SourceFile, robot: str = DEFAULT_ROBOT, strict: bool = 
     from robolang.aml.parser import parse_tree
     from robolang.aml.transform import to_program
 
-    collecting = gc.isenabled()
-    gc.disable()  # as for AL: the front end's objects all stay alive until it returns
     try:
-        try:
-            program = to_program(parse_tree(source), source)
-        except RobolangError as exc:
-            return Checked(None, exc.diagnostics, {source.name: source})
-        result = check_program(program, robot, (source.name,), strict)
-        return Checked(result.program, result.diagnostics, {source.name: source})
-    finally:
-        if collecting:
-            gc.enable()
+        with front_end_pass():
+            try:
+                program = to_program(parse_tree(source), source)
+            except RobolangError as exc:
+                return Checked(None, exc.diagnostics, {source.name: source})
+            result = check_program(program, robot, (source.name,), strict)
+            ordered = tuple(sorted(result.diagnostics, key=lambda d: (d.span.line, d.span.column)))
+            return Checked(result.program, ordered, {source.name: source})
+    except TooDeep:
+        return Checked(None, (too_deep(source),), {source.name: source})
 
 
 def check_text(text: str, name: str = "<input>", robot: str = DEFAULT_ROBOT, strict: bool = False) -> Checked:

@@ -31,7 +31,7 @@ def expr_text(e: ir.Expr) -> str:
     if isinstance(e, ir.Apply):
         return f"{e.fn}({', '.join(expr_text(a) for a in e.args)})"
     if isinstance(e, ir.CallValue):
-        return f"call {e.name}({', '.join(expr_text(a) for a in e.args)})"
+        return f"call {e.name}#{e.proc}({', '.join(expr_text(a) for a in e.args)})"
     if isinstance(e, ir.Aggregate):
         return "<" + ", ".join(expr_text(a) for a in e.items) + ">"
     if isinstance(e, ir.Conditional):
@@ -65,10 +65,10 @@ class _Printer:
             bounds = ""
             if s.bounds:
                 bounds = "[" + ", ".join(f"{expr_text(a)}:{expr_text(b)}" for a, b in s.bounds) + "]"
-            self.line(depth, f"declare {s.var.name}{bounds}: {s.var.type}", s.span)
+            self.line(depth, f"declare {s.var.name}#{s.var.uid}{bounds}: {s.var.type}", s.span)
         elif isinstance(s, ir.Assign):
             target = expr_text(s.target)
-            self.line(depth, f"assign {target}: {s.value.type} ← {expr_text(s.value)}", s.span)
+            self.line(depth, f"assign {target}: {s.target.type} ← {expr_text(s.value)}", s.span)
         elif isinstance(s, ir.Block):
             self.line(depth, "block" + (f' "{s.name}"' if s.name else ""), s.span)
             self.body(s.body, depth + 1)
@@ -116,13 +116,10 @@ class _Printer:
             self.line(depth, "stop" + (f" {s.arm.name}" if s.arm else ""), s.span)
         elif isinstance(s, ir.Affix):
             at = f" at {expr_text(s.at)}" if s.at is not None else ""
-            self.line(
-                depth,
-                f"affix {s.child.name} to {expr_text(s.parent)}{at} {'rigidly' if s.rigid else 'nonrigidly'}",
-                s.span,
-            )
+            mode = "rigidly" if s.rigid else "nonrigidly"
+            self.line(depth, f"affix {expr_text(s.child)} to {expr_text(s.parent)}{at} {mode}", s.span)
         elif isinstance(s, ir.Unfix):
-            self.line(depth, f"unfix {s.child.name} from {expr_text(s.parent)}", s.span)
+            self.line(depth, f"unfix {expr_text(s.child)} from {expr_text(s.parent)}", s.span)
         elif isinstance(s, ir.ArmMonitor):
             self.monitor(s.monitor, depth, "")
         elif isinstance(s, ir.Enable | ir.Disable):
@@ -136,7 +133,7 @@ class _Printer:
             word = type(s).__name__.lower()
             self.line(depth, f"{word}({', '.join(expr_text(i) for i in s.items)})", s.span)
         elif isinstance(s, ir.CallProc):
-            self.line(depth, f"call {s.name}({', '.join(expr_text(a) for a in s.args)})", s.span)
+            self.line(depth, f"call {s.name}#{s.proc}({', '.join(expr_text(a) for a in s.args)})", s.span)
         elif isinstance(s, ir.Effect):
             self.line(depth, f"{s.fn}({', '.join(expr_text(a) for a in s.args)})", s.span)
         elif isinstance(s, ir.Return):

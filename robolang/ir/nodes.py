@@ -362,8 +362,8 @@ class Stop:
 class Affix:
     """Attach ``child`` to ``parent`` at ``at`` (or at their current relation)."""
 
-    child: Var
-    parent: Var | Device
+    child: Var | Element
+    parent: Var | Element | Device
     at: Expr | None = None
     rigid: bool = False
     span: Span = field(default=NO_SPAN, compare=False, repr=False)
@@ -373,8 +373,8 @@ class Affix:
 class Unfix:
     """Detach ``child`` from ``parent``."""
 
-    child: Var
-    parent: Var | Device
+    child: Var | Element
+    parent: Var | Element | Device
     span: Span = field(default=NO_SPAN, compare=False, repr=False)
 
 

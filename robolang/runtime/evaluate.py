@@ -117,7 +117,7 @@ _FUNCTIONS: Mapping[str, Callable[..., Value]] = {
     "pose_inv": rigid_inverse,
     "arrow": lambda a, b: rigid_inverse(a) @ b,
     "v_wrt": lambda v, t: t[:3, :3] @ v,
-    "rot_wrt": lambda r, t: t[:3, :3] @ r,
+    "rot_wrt": lambda r, t: t[:3, :3] @ r @ t[:3, :3].T,
     "pose_wrt": lambda a, t: t @ a,
     "pos": lambda t: t[:3, 3].copy(),
     "orient": lambda t: t[:3, :3].copy(),

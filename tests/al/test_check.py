@@ -455,9 +455,10 @@ def test_a_predeclared_variable_has_no_declaration_note() -> None:
 
 
 def test_implicit_variable_may_hide_a_unit_or_an_axis_with_a_warning() -> None:
-    checked = check_text("g ← 3; x ← 1; PRINT(g + x)")
+    # Units with short names (g, s, m, n, min …) are common variable names: hidden silently.
+    checked = check_text("g ← 3; x ← 1; PRINT(g + x); pulgadas ← 2")
     assert checked.ok
-    assert [(d.code, d.span.column) for d in checked.diagnostics] == [("W203", 1), ("W203", 8)]
+    assert [(d.code, d.span.column) for d in checked.diagnostics] == [("W203", 8), ("W203", 29)]
     assert checked.program is not None
     [p] = [s for s in checked.program.body if isinstance(s, ir.Print)]
     assert isinstance(p.items[0], ir.Apply) and [type(a) for a in p.items[0].args] == [ir.Var, ir.Var]

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 from robolang.ir import nodes as ir, types as t
 from robolang.ir.format import expr_text, format_program
 from robolang.units import LENGTH
@@ -49,7 +51,8 @@ def test_the_ir_class_list_is_not_empty() -> None:
 
 def test_format_program_prints_every_statement() -> None:
     text = format_program(check_ok(EVERYTHING, strict=False))
-    lines = [line.strip() for line in text.splitlines()]
+    # declarations and calls carry the uid of their variable or procedure (name#12): drop it here
+    lines = [re.sub(r"(?<=\w)#\d+", "", line.strip()) for line in text.splitlines()]
     assert lines[0] == "program (al) from <input>"
     expected = [
         "procedure sq #",
@@ -138,7 +141,7 @@ def test_expression_text() -> None:
     assert expr_text(ir.CurrentLocation(t.FRAME)) == "⊗"
     assert (
         expr_text(ir.CallValue(3, "sq", (ir.Const(2.0, t.ScalarType(), "2"),), t.ScalarType()))
-        == "call sq(2)"
+        == "call sq#3(2)"
     )
 
 

@@ -240,10 +240,21 @@ def test_every_declaration_without_a_name_is_E127(text: str) -> None:
     assert syntax_error(text).code == "E127"
 
 
-@pytest.mark.parametrize("text", ["a", "a;", "BEGIN a END", "x1 ← 1; grasp; x1 ← 2"])
-def test_a_bare_name_is_not_reported_as_an_equals_sign(text: str) -> None:
-    d = syntax_error(text)
-    assert d.code != "E114" and "'='" not in d.message, d
+@pytest.mark.parametrize(("text", "column"), [("a", 1), ("a;", 1), ("BEGIN a END", 7),
+                                              ("x1 ← 1; grasp; x1 ← 2", 9)])
+def test_a_bare_name_that_is_not_a_procedure_is_E134(text: str, column: int) -> None:
+    # A name alone parses (it calls a procedure without parameters); the checker rejects the rest.
+    [d] = [d for d in check_text(text).diagnostics if d.is_error]
+    assert (d.code, d.span.column) == ("E134", column), d
+    assert "'='" not in d.message
+
+
+def test_a_procedure_without_parameters_is_called_by_its_name() -> None:
+    checked = check_text("PROCEDURE home; MOVE barm TO bpark;\nhome;\nIF TRUE THEN home ELSE home()")
+    assert checked.ok and not checked.diagnostics
+    assert checked.program is not None
+    calls = [s for s in checked.program.body if type(s).__name__ == "CallProc"]
+    assert [c.name for c in calls] == ["home"]
 
 
 def test_a_second_statement_from_the_stmt_rule_is_not_about_else() -> None:

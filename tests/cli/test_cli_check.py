@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -134,7 +135,7 @@ def test_ir_output(run_cli: Run, files: dict[str, Path]) -> None:
     assert lines[0] == f"program (al) from {path}"
     assert "  main" in lines
     stripped = [line.strip() for line in lines]
-    assert f"declare f: FRAME  @{path}:1:1" in stripped
+    assert any(re.fullmatch(rf"declare f#\d+: FRAME  @{re.escape(str(path))}:1:1", s) for s in stripped)
     assert f"move barm  @{path}:3:1" in stripped
     assert "to f" in stripped
     assert "duration exactly mul(2, seconds)" in stripped

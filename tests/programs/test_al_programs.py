@@ -78,9 +78,9 @@ def test_seed_motion_statement_slide(monkeypatch: pytest.MonkeyPatch) -> None:
     checked = _check(SEED / "03_sentencias_de_movimiento.al", monkeypatch)
     assert checked.program is not None
     warnings = [(d.code, d.span.line) for d in checked.diagnostics]
-    assert warnings == [("W101", 9), ("W101", 10)]
+    assert warnings == [("W101", 10), ("W101", 11)]
     move = _moves(checked.program.body)[-1]
-    assert move.span.line == 9
+    assert move.span.line == 10
     assert move.departure is not None and move.departure.kind == "direction"
     assert isinstance(move.departure.value, ir.Apply) and move.departure.value.fn == "v_wrt"
     assert move.duration is not None and move.duration.relation == "exactly"

@@ -1,6 +1,6 @@
 { Seed course, "Uso de sensores y flujo de control": the AL part, as written on the slide
   (the ';' before DO and before each WITH line continues the statement, warning W101). The
-  REQUIRE line is ours. }
+  REQUIRE line and the first MOVE (to where the slide starts, the bolt head) are ours. }
 REQUIRE "punto_A.al";
 MOVE barm TO cabeza_tornillo;
 
