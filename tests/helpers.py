@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import os
+from pathlib import Path
+
 import numpy as np
 from hypothesis import strategies as st
 
@@ -25,3 +28,11 @@ def joint_vectors(robot: Robot, margin: float = 0.0) -> st.SearchStrategy[np.nda
 
 
 angles = st.floats(-np.pi, np.pi, allow_nan=False)
+
+
+def assert_matches_golden(text: str, golden: Path) -> None:
+    """``text`` equals the reviewed file ``golden``; ROBOLANG_UPDATE_GOLDEN=1 rewrites it first."""
+    if os.environ.get("ROBOLANG_UPDATE_GOLDEN"):
+        golden.write_text(text, encoding="utf-8")
+    assert golden.is_file(), f"no {golden.name}; run with ROBOLANG_UPDATE_GOLDEN=1 and review it"
+    assert text == golden.read_text(encoding="utf-8")

@@ -86,8 +86,10 @@ class _Selection:
 
 _ARITH = {"+": "aml.add", "-": "aml.sub", "*": "aml.mul", "/": "aml.div"}
 _RELATION = {"=": "aml.eq", "<>": "aml.ne", "<": "aml.lt", ">": "aml.gt", "<=": "aml.le", ">=": "aml.ge"}
-_HAND = ir.Device("bhand", "hand", t.ScalarType(LENGTH))
-_ARM = ir.Device("barm", "arm", t.FRAME)
+
+
+def _arm(span: Span) -> ir.Device:
+    return ir.Device("barm", "arm", t.FRAME, span)
 
 
 def _a(text: str) -> str:
@@ -107,6 +109,10 @@ class AmlChecker(Reporter):
         self.subrs: dict[str, SubrSym] = {}
         self.procedures: list[ir.Procedure] = []
         self.current: SubrSym | None = None
+        # STATIC variables are initialised once, before the program runs, not at each call.
+        self.static_inits: list[ir.Stmt] = []
+        # Variables ever assigned a monitor: an aggregate of them after MOVE's goals is guards.
+        self.monitor_vars: set[int] = set()
 
     def _did_you_mean(self, word: str, candidates: Sequence[str]) -> str | None:
         close = difflib.get_close_matches(word.lower(), [c.lower() for c in candidates], n=2, cutoff=0.7)
@@ -147,7 +153,7 @@ class AmlChecker(Reporter):
     def _declare(self, ident: n.Ident, static: bool) -> VarSym:
         scope = self.locals[-1] if self.locals else self.globals
         old = scope.names.get(ident.key)
-        if isinstance(old, VarSym) and not old.implicit:
+        if isinstance(old, VarSym):
             self.error(
                 "E209", f"'{ident.name}' is declared twice", ident.span, notes=((old.span, "first here"),)
             )
@@ -177,11 +183,16 @@ class AmlChecker(Reporter):
                 self.subrs[stmt.name.key] = SubrSym(
                     stmt.name.name, next(self._uids), tuple(p.name for p in stmt.params), stmt.name.span
                 )
-        body = self.body(program.body)
+        # The classic layout defines SUBRs first and the data they use last: the main statements
+        # are checked first, so every global is known when the SUBR bodies are.
+        body = self.body([s for s in program.body if not isinstance(s, n.Subr)])
+        for stmt in program.body:
+            if isinstance(stmt, n.Subr):
+                self.subr(stmt)
         implicit = tuple(ir.Declare(v.ref(v.span), (), v.span) for v in self.globals.implicit)
         result = ir.Program(
             "aml",
-            implicit + body,
+            implicit + tuple(self.static_inits) + body,
             tuple(sorted(self.procedures, key=lambda p: p.uid)),
             tuple(files),
             program.span,
@@ -206,9 +217,21 @@ class AmlChecker(Reporter):
             value = self.expr(stmt.value)
             sym = self._declare(stmt.name, stmt.static)
             ref = sym.ref(stmt.name.span)
-            return [ir.Declare(ref, (), stmt.span), ir.Assign(ref, value, stmt.span)]
-        if isinstance(stmt, n.Subr):
-            return self.subr(stmt)
+            if isinstance(value.type, t.MonitorType):
+                self.monitor_vars.add(sym.uid)
+            statements: list[ir.Stmt] = [ir.Declare(ref, (), stmt.span), ir.Assign(ref, value, stmt.span)]
+            if stmt.static and self.current is not None:
+                self.static_inits.extend(statements)
+                return []
+            return statements
+        if isinstance(stmt, n.Subr):  # top-level SUBRs are checked by check(); this one is nested
+            self.error(
+                "E606",
+                "a SUBR must be defined at the top level of the file",
+                stmt.name.span,
+                hint="move it out of the SUBR, block or loop it is in",
+            )
+            return []
         if isinstance(stmt, n.Assign):
             return self.assign(stmt)
         if isinstance(stmt, n.AssignItem):
@@ -246,14 +269,6 @@ class AmlChecker(Reporter):
 
     def subr(self, stmt: n.Subr) -> list[ir.Stmt]:
         sym = self.subrs.get(stmt.name.key)
-        if self.current is not None:
-            self.error(
-                "E606",
-                "a SUBR cannot be defined inside another SUBR",
-                stmt.name.span,
-                hint="define it at the top level of the file",
-            )
-            return []
         if sym is None or sym.span != stmt.name.span:
             return []
         scope = Scope("procedure")
@@ -299,6 +314,8 @@ class AmlChecker(Reporter):
                     ir.Declare(sym.ref(stmt.target.span), (), stmt.span),
                     ir.Assign(sym.ref(stmt.target.span), value, stmt.span),
                 ]
+        if isinstance(value.type, t.MonitorType):
+            self.monitor_vars.add(sym.uid)
         return [ir.Assign(sym.ref(stmt.target.span), value, stmt.span)]
 
     def call_statement(self, call: n.Call) -> list[ir.Stmt]:
@@ -320,9 +337,9 @@ class AmlChecker(Reporter):
             if not self._arity(call):
                 return []
             sel = self.selection(call.args[0])
-            values = tuple(ir.Const(float(j), t.TRUTH, str(j)) for j in sel.joints)
+            values = tuple(ir.Const(float(j), t.TRUTH, str(j), call.args[0].span) for j in sel.joints)
             if sel.gripper:
-                values += (ir.Const("GRIPPER", t.STRING),)
+                values += (ir.Const("GRIPPER", t.STRING, "", call.args[0].span),)
             return [ir.Effect("guide", values, call.span)]
         if name in ROUTINES:
             self.error(
@@ -413,6 +430,8 @@ class AmlChecker(Reporter):
         if len(set(joints)) != len(joints):
             self.error("E602", "a joint appears twice in the selector", node.span)
         sel.joints = tuple(joints)
+        if isinstance(node, n.Aggregate) and not node.items:
+            self.error("E602", "the joint selector is empty", node.span, hint="name at least one joint: <1>")
         if sel.gripper and joints:
             self.error(
                 "E602",
@@ -426,19 +445,27 @@ class AmlChecker(Reporter):
         if not self._arity(call):
             return []
         name = call.name.upper()
+        errors_before = sum(d.is_error for d in self.diagnostics)
         sel = self.selection(call.args[0])
+        if sum(d.is_error for d in self.diagnostics) > errors_before:
+            return []  # one mistake in the selector: no second error about the goals
         goal_node = call.args[1]
         third = call.args[2] if len(call.args) > 2 else None
         guards: tuple[ir.Expr, ...] = ()
         profile: ir.MotionProfile | None = None
         if third is not None:
-            if (
-                isinstance(third, n.Aggregate)
-                and len(third.items) == 3
-                and all(isinstance(i, n.Number) for i in third.items)
-            ):
-                s, a, d = (self.expr(i) for i in third.items)
+            items3 = [self.expr(i) for i in third.items] if isinstance(third, n.Aggregate) else []
+            if len(items3) == 3 and not any(self._monitor_like(v) for v in items3):
+                s, a, d = items3
                 profile = ir.MotionProfile(s, a, d, third.span)
+                if sel.gripper:
+                    self.error(
+                        "E604",
+                        "the gripper takes no speed profile",
+                        third.span,
+                        hint="give the profile to a MOVE of arm joints",
+                    )
+                    return []
             elif isinstance(third, n.Number):
                 comma = _decimal_comma(goal_node, third)  # type: ignore[arg-type]
                 if comma is not None:
@@ -452,7 +479,7 @@ class AmlChecker(Reporter):
                 return []
             else:
                 items = third.items if isinstance(third, n.Aggregate) else (third,)
-                guards = tuple(self.expr(i) for i in items)
+                guards = tuple(items3) if items3 else tuple(self.expr(i) for i in items)
                 for g, node in zip(guards, items, strict=True):
                     if not isinstance(g.type, t.MonitorType | t.DynamicType | t.ErrorType):
                         self.error(
@@ -479,7 +506,11 @@ class AmlChecker(Reporter):
                     hint="a frame is <<x, y, z>, EULERROT(<a, b, c>)>",
                 )
             move = ir.Move(
-                _ARM, ir.FrameTarget(goal, goal_node.span), guards=guards, profile=profile, span=call.span
+                _arm(call.span),
+                ir.FrameTarget(goal, goal_node.span),
+                guards=guards,
+                profile=profile,
+                span=call.span,
             )
             return [ir.MoveStmt(move, call.span)]
         if sel.gripper:
@@ -488,11 +519,12 @@ class AmlChecker(Reporter):
                 return []
             value = ir.Apply(
                 "mul",
-                (width[0], ir.Const(INCH, t.ScalarType(LENGTH), "inches")),
+                (width[0], ir.Const(INCH, t.ScalarType(LENGTH), "inches", width[0].span)),
                 t.ScalarType(LENGTH),
                 goal_node.span,
             )
-            return [ir.Hand("move_by" if relative else "move", _HAND, value, guards, call.span)]
+            hand = ir.Device("bhand", "hand", t.ScalarType(LENGTH), call.span)
+            return [ir.Hand("move_by" if relative else "move", hand, value, guards, call.span)]
         if not sel.joints:
             return []
         prelude: list[ir.Stmt] = []
@@ -502,11 +534,17 @@ class AmlChecker(Reporter):
         values = []
         for j, v in zip(sel.joints, raw, strict=True):
             prismatic = self.info.prismatic[j - 1]
-            unit = ir.Const(INCH if prismatic else DEG, t.TRUTH, "inches" if prismatic else "deg")
+            unit = ir.Const(INCH if prismatic else DEG, t.TRUTH, "inches" if prismatic else "deg", v.span)
             values.append(ir.Apply("mul", (v, unit), t.TRUTH, v.span))
         target = ir.JointTarget(sel.joints, tuple(values), relative, call.span)
-        move = ir.Move(_ARM, target, guards=guards, profile=profile, span=call.span)
+        move = ir.Move(_arm(call.span), target, guards=guards, profile=profile, span=call.span)
         return [*prelude, ir.MoveStmt(move, call.span)]
+
+    def _monitor_like(self, value: ir.Expr) -> bool:
+        """A monitor, or a variable that has been given one."""
+        return isinstance(value.type, t.MonitorType) or (
+            isinstance(value, ir.Var) and value.uid in self.monitor_vars
+        )
 
     def _goal_values(
         self, node: n.Expr, count: int, call: n.Call, prelude: list[ir.Stmt] | None = None
@@ -536,7 +574,9 @@ class AmlChecker(Reporter):
             prelude += [ir.Declare(temp, (), node.span), ir.Assign(temp, value, node.span)]
             value = temp
         return [
-            ir.Apply("aml.item", (value, ir.Const(float(i), t.TRUTH, str(i))), t.DYNAMIC, node.span)
+            ir.Apply(
+                "aml.item", (value, ir.Const(float(i), t.TRUTH, str(i), node.span)), t.DYNAMIC, node.span
+            )
             for i in range(1, count + 1)
         ]
 
@@ -613,7 +653,7 @@ class AmlChecker(Reporter):
             rot = self.expr(node.items[1])
             if isinstance(node.items[0], n.Aggregate) and len(node.items[0].items) != 3:
                 self.error("E605", "a frame's position has three coordinates <x, y, z>", node.items[0].span)
-            inches = ir.Const(INCH, t.ScalarType(LENGTH), "inches")
+            inches = ir.Const(INCH, t.ScalarType(LENGTH), "inches", node.items[0].span)
             position = ir.Apply("aml.vector", (pos, inches), t.VectorType(LENGTH), node.items[0].span)
             return ir.Apply("frame", (rot, position), t.FRAME, node.span)
         items = tuple(self.expr(i) for i in node.items)
@@ -652,12 +692,12 @@ class AmlChecker(Reporter):
         if name == "MONITOR":
             sensors = self.sensors(args[0])
             rest = tuple(self.expr(a) for a in args[1:])
-            kind = args[1]
-            if isinstance(kind, n.Number) and kind.value not in (0.0, 1.0):
+            kind = rest[0]
+            if isinstance(kind, ir.Const) and isinstance(kind.value, float) and kind.value not in (0.0, 1.0):
                 self.error(
                     "E609",
                     "the type of a MONITOR is 1 (trip outside the range) or 0 (trip inside it)",
-                    kind.span,
+                    args[1].span,
                 )
             return ir.Apply("aml.monitor", (sensors, *rest), t.MONITOR, node.span)
         if name == "QMONITOR":
@@ -668,9 +708,9 @@ class AmlChecker(Reporter):
             sel = self.selection(args[0])
             if sel.arm:
                 return ir.Apply("aml.where_frame", (), t.FRAME, node.span)
-            selected: list[ir.Expr] = [ir.Const(float(j), t.TRUTH, str(j)) for j in sel.joints]
+            selected: list[ir.Expr] = [ir.Const(float(j), t.TRUTH, str(j), args[0].span) for j in sel.joints]
             if sel.gripper:
-                selected.append(ir.Const("GRIPPER", t.STRING))
+                selected.append(ir.Const("GRIPPER", t.STRING, "", args[0].span))
             ty: t.Type = t.TRUTH if len(selected) == 1 else t.AggregateType(len(selected))
             return ir.Apply("aml.qposition", tuple(selected), ty, node.span)
         if name == "APPLY":
@@ -688,10 +728,39 @@ class AmlChecker(Reporter):
                     self._did_you_mean(target.name, [*self.subrs, *(r.lower() for r in ROUTINES)]),
                 )
             result: t.Type = t.MONITOR if target.name.upper() == "MONITOR" else t.DYNAMIC
+            if target.name.upper() in STATEMENT_ROUTINES:
+                return self.error(
+                    "E414",
+                    f"{target.name.upper()} is a statement; APPLY needs a routine with a value",
+                    target.span,
+                )
             routine = ir.Const(
-                target.name.upper() if tkey not in self.subrs else self.subrs[tkey].name, t.STRING
+                target.name.upper() if tkey not in self.subrs else self.subrs[tkey].name,
+                t.STRING,
+                "",
+                target.span,
             )
-            return ir.Apply("aml.apply", (routine, self.expr(args[1])), result, node.span)
+            arguments = self.expr(args[1])
+            if not isinstance(arguments.type, t.AggregateType | t.DynamicType | t.ErrorType):
+                return self.error(
+                    "E607",
+                    "APPLY's second argument is an aggregate of the arguments",
+                    args[1].span,
+                    hint=f"APPLY($ {target.name}, <a, b>)",
+                )
+            if (
+                tkey in self.subrs
+                and isinstance(arguments, ir.Aggregate)
+                and len(arguments.items) != len(self.subrs[tkey].params)
+            ):
+                sub = self.subrs[tkey]
+                self.error(
+                    "E313",
+                    f"'{sub.name}' takes {len(sub.params)} argument(s), APPLY gives {len(arguments.items)}",
+                    args[1].span,
+                    notes=((sub.span, "defined here"),),
+                )
+            return ir.Apply("aml.apply", (routine, arguments), result, node.span)
         # plain numeric routines (angles in degrees, as everywhere in AML)
         values = tuple(self.expr(a) for a in args)
         return ir.Apply("aml." + name.lower(), values, t.DYNAMIC, node.span)

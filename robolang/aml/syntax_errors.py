@@ -20,7 +20,8 @@ _READABLE = {
     "EQ_SYM": "'='",
     "MORETHAN": "'>'",
     "LESSTHAN": "'<'",
-    "$END": "the end of the file",
+    "$END": "the end of the file", "ADDOP": "'+' or '-'", "MULOP": "'*' or '/'", "NE_SYM": "'<>'",
+    "DOLLAR": "'$'",
 }
 _STATEMENT_WORDS = frozenset({"IF", "WHILE", "REPEAT", "BEGIN", "RETURN", "NAME", "LPAR"})
 

@@ -66,11 +66,13 @@ class AmlTransformer(SpanTransformer):
         return n.CallStmt(children[0], False, self._span(meta))
 
     @v_args(meta=True)
-    def command_call(self, meta: Meta, children: list[Any]) -> n.CallStmt:
+    def command(self, meta: Meta, children: list[Any]) -> n.Call:
         head = children[0]
-        args = tuple(_nodes(children))
-        span = self._span(meta)
-        return n.CallStmt(n.Call(str(head), args, span, self._tok(head)), True, span)
+        return n.Call(str(head), tuple(_nodes(children)), self._span(meta), self._tok(head))
+
+    @v_args(meta=True)
+    def command_call(self, meta: Meta, children: list[Any]) -> n.CallStmt:
+        return n.CallStmt(children[0], True, self._span(meta))
 
     @v_args(meta=True)
     def if_stmt(self, meta: Meta, children: list[Any]) -> n.If:

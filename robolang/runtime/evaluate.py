@@ -73,8 +73,37 @@ def _aml_dot(a: Value, b: Value) -> Value:
     if isinstance(a, np.ndarray) and isinstance(b, np.ndarray) and a.shape == b.shape == (4, 4):
         return a @ b
     if isinstance(a, tuple) and isinstance(b, tuple):
+        if len(a) != len(b):
+            raise EvaluationError(f"DOT of aggregates of {len(a)} and {len(b)} elements")
         return sum(float(x) * float(y) for x, y in zip(a, b, strict=True))
     raise EvaluationError("DOT composes two frames or multiplies two aggregates")
+
+
+def _divide(a: Value, b: Value) -> Value:
+    if b == 0:
+        raise EvaluationError("division by zero")
+    return a / b
+
+
+def _aml_neg(a: Value) -> Value:
+    return tuple(_aml_neg(x) for x in a) if isinstance(a, tuple) else -a
+
+
+def _equal(a: Value, b: Value) -> bool:
+    if isinstance(a, tuple) or isinstance(b, tuple):
+        return (
+            isinstance(a, tuple)
+            and isinstance(b, tuple)
+            and len(a) == len(b)
+            and all(_equal(x, y) for x, y in zip(a, b, strict=True))
+        )
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return bool(np.array_equal(a, b))
+    return bool(a == b)
+
+
+def _truth(flag: bool) -> float:
+    return 1.0 if flag else 0.0
 
 
 def _item(value: Value, *indices: Value) -> Value:
@@ -92,7 +121,20 @@ _FUNCTIONS: Mapping[str, Callable[..., Value]] = {
     "frame": lambda r, p: homogeneous(r, p),
     "trans": lambda r, p: homogeneous(r, p),
     "mul": lambda a, b: a * b,
-    "div": lambda a, b: a / b,
+    "div": _divide,
+    "eq": lambda a, b: _truth(a == b),
+    "ne": lambda a, b: _truth(a != b),
+    "lt": lambda a, b: _truth(a < b),
+    "gt": lambda a, b: _truth(a > b),
+    "le": lambda a, b: _truth(a <= b),
+    "ge": lambda a, b: _truth(a >= b),
+    "eq_v": lambda a, b: _truth(bool(np.array_equal(a, b))),
+    "ne_v": lambda a, b: _truth(not np.array_equal(a, b)),
+    "and": lambda a, b: _truth(bool(a) and bool(b)),
+    "or": lambda a, b: _truth(bool(a) or bool(b)),
+    "not": lambda a: _truth(not a),
+    "min": min,
+    "max": max,
     "add": lambda a, b: a + b,
     "sub": lambda a, b: a - b,
     "neg": lambda a: -a,
@@ -137,7 +179,22 @@ _FUNCTIONS: Mapping[str, Callable[..., Value]] = {
     "aml.add": _aggregate_op(lambda a, b: a + b),
     "aml.sub": _aggregate_op(lambda a, b: a - b),
     "aml.mul": _aggregate_op(lambda a, b: a * b),
-    "aml.div": _aggregate_op(lambda a, b: a / b),
+    "aml.div": _aggregate_op(_divide),
+    "aml.neg": _aml_neg,
+    "aml.eq": lambda a, b: _truth(_equal(a, b)),
+    "aml.ne": lambda a, b: _truth(not _equal(a, b)),
+    "aml.lt": lambda a, b: _truth(a < b),
+    "aml.gt": lambda a, b: _truth(a > b),
+    "aml.le": lambda a, b: _truth(a <= b),
+    "aml.ge": lambda a, b: _truth(a >= b),
+    # AML's numeric routines work in degrees
+    "aml.sqrt": math.sqrt,
+    "aml.abs": abs,
+    "aml.sin": lambda a: math.sin(math.radians(a)),
+    "aml.cos": lambda a: math.cos(math.radians(a)),
+    "aml.tan": lambda a: math.tan(math.radians(a)),
+    "aml.atan2": lambda y, x: math.degrees(math.atan2(y, x)),
+    "aml.size": lambda a: float(len(a)) if isinstance(a, tuple) else 1.0,
 }
 
 
@@ -167,6 +224,18 @@ def evaluate(expr: ir.Expr, env: Mapping[int, Value] | None = None) -> Value:
     raise NeedsRobot(type(expr).__name__)
 
 
+def _replaced(aggregate: Value, indices: list[int], value: Value) -> Value:
+    """``aggregate`` with the element at ``indices`` (1-based) replaced by ``value``."""
+    if not indices:
+        return value
+    k = indices[0]
+    if not isinstance(aggregate, tuple) or not 1 <= k <= len(aggregate):
+        raise EvaluationError(f"index {k} outside the aggregate")
+    items = list(aggregate)
+    items[k - 1] = _replaced(items[k - 1], indices[1:], value)
+    return tuple(items)
+
+
 def assignments(program: ir.Program) -> dict[str, Value]:
     """Run a program's top-level assignments that need no robot; variable name → value.
 
@@ -180,13 +249,19 @@ def assignments(program: ir.Program) -> dict[str, Value]:
         for stmt in body:
             if isinstance(stmt, ir.Block):
                 run(stmt.body)
-            elif isinstance(stmt, ir.Assign) and isinstance(stmt.target, ir.Var):
+            elif isinstance(stmt, ir.Assign):
                 try:
                     value = evaluate(stmt.value, env)
+                    if isinstance(stmt.target, ir.Element):
+                        target = stmt.target.array
+                        indices = [int(evaluate(i, env)) for i in stmt.target.indices]
+                        value = _replaced(env.get(target.uid), indices, value)
+                    else:
+                        target = stmt.target
                 except NeedsRobot:
                     continue
-                env[stmt.target.uid] = value
-                names[stmt.target.name] = value
+                env[target.uid] = value
+                names[target.name] = value
 
     run(program.body)
     return names

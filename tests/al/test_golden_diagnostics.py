@@ -18,7 +18,6 @@ Set ``ROBOLANG_UPDATE_GOLDEN=1`` to rewrite the .err files, then review every ch
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import pytest
@@ -26,6 +25,7 @@ import pytest
 from robolang.al import Checked, check_file
 from robolang.diagnostics import render_all
 from tests.conftest import REPO
+from tests.helpers import assert_matches_golden
 
 FOLDER = REPO / "tests" / "fixtures" / "bad_al"
 CASES = sorted(p for p in FOLDER.glob("*.al") if not p.name.startswith("_"))
@@ -96,10 +96,7 @@ def test_codes(path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
 def test_rendered_diagnostics_match_golden(path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     text = _rendered(_check(path, monkeypatch))
     golden = path.with_suffix(".err")
-    if os.environ.get("ROBOLANG_UPDATE_GOLDEN"):
-        golden.write_text(text, encoding="utf-8")
-    assert golden.is_file(), f"no {golden.name}; run with ROBOLANG_UPDATE_GOLDEN=1 and review it"
-    assert text == golden.read_text(encoding="utf-8")
+    assert_matches_golden(text, golden)
 
 
 @pytest.mark.parametrize("path", CASES, ids=lambda p: p.stem)

@@ -6,7 +6,6 @@ The seed's slides are checked as written: they may only warn about the seed's ';
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import pytest
@@ -16,6 +15,7 @@ from robolang.diagnostics import render_all
 from robolang.ir import nodes as ir
 from robolang.ir.format import format_program
 from tests.conftest import REPO
+from tests.helpers import assert_matches_golden
 
 PROGRAMS = sorted((REPO / "programs" / "al").rglob("*.al"))
 GOLDEN = Path(__file__).parent / "golden"
@@ -58,10 +58,7 @@ def test_program_ir_matches_golden(path: Path, monkeypatch: pytest.MonkeyPatch) 
     assert checked.program is not None
     text = format_program(checked.program)
     golden = GOLDEN / (str(path.relative_to(REPO / "programs" / "al")).replace("/", "__") + ".ir")
-    if os.environ.get("ROBOLANG_UPDATE_GOLDEN"):
-        golden.write_text(text, encoding="utf-8")
-    assert golden.is_file(), f"no golden file {golden.name}; run with ROBOLANG_UPDATE_GOLDEN=1 and review"
-    assert text == golden.read_text(encoding="utf-8")
+    assert_matches_golden(text, golden)
 
 
 def _moves(body: tuple[ir.Stmt, ...]) -> list[ir.Move]:

@@ -5,7 +5,6 @@ Set ROBOLANG_UPDATE_GOLDEN=1 to rewrite tests/programs/golden/aml__*.ir, then re
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +16,7 @@ from robolang.diagnostics import render_all
 from robolang.ir.format import format_program
 from robolang.runtime.evaluate import assignments
 from tests.conftest import REPO
+from tests.helpers import assert_matches_golden
 
 PROGRAMS = sorted((REPO / "programs" / "aml").rglob("*.aml"))
 GOLDEN = Path(__file__).parent / "golden"
@@ -42,10 +42,7 @@ def test_program_ir_matches_golden(path: Path, monkeypatch: pytest.MonkeyPatch) 
     assert checked.program is not None
     text = format_program(checked.program)
     golden = GOLDEN / ("aml__" + str(path.relative_to(REPO / "programs" / "aml")).replace("/", "__") + ".ir")
-    if os.environ.get("ROBOLANG_UPDATE_GOLDEN"):
-        golden.write_text(text, encoding="utf-8")
-    assert golden.is_file(), f"no golden file {golden.name}; run with ROBOLANG_UPDATE_GOLDEN=1 and review"
-    assert text == golden.read_text(encoding="utf-8")
+    assert_matches_golden(text, golden)
 
 
 def test_the_seed_frames_are_the_same_in_al_and_aml(monkeypatch: pytest.MonkeyPatch) -> None:
