@@ -69,13 +69,3 @@ class SourceFile:
         last = len(self._lines)
         col = len(self._lines[-1]) + 1
         return Span(self.name, last, col, last, col)
-
-    def span_at(self, offset: int, length: int = 1) -> Span:
-        """The span of ``length`` characters starting at character ``offset`` (0-based)."""
-        before = self.text[:offset]
-        line = before.count("\n") + 1
-        col = offset - (before.rfind("\n") + 1) + 1
-        chunk = self.text[offset : offset + length]
-        if "\n" in chunk:
-            return Span(self.name, line, col, line, col + chunk.index("\n"))
-        return Span(self.name, line, col, line, col + len(chunk))

@@ -35,7 +35,7 @@ from robolang.diagnostics import Diagnostic, Severity
 from robolang.frontend import Reporter
 from robolang.ir import nodes as ir, types as t
 from robolang.ir.types import dim_text
-from robolang.source import Span
+from robolang.source import NO_SPAN, Span
 from robolang.units import (
     ANGLE,
     ANGULAR_STIFFNESS,
@@ -64,7 +64,6 @@ class VarSym:
     span: Span
     owner: int = 0
     implicit: bool = False
-    constant: bool = False
 
     def ref(self, span: Span) -> ir.Var:
         return ir.Var(self.name, self.uid, self.type, self.owner, span)
@@ -489,7 +488,7 @@ class Checker(Reporter):
         self.error(
             "E208",
             "a DIMENSION is built from dimension names with *, / and ^ (integer powers)",
-            getattr(expr, "span", Span("<none>", 0, 0, 0, 0)),
+            getattr(expr, "span", NO_SPAN),
         )
         return None
 
@@ -597,11 +596,6 @@ class Checker(Reporter):
                 )
             return self._implicit(target, value_type)
         if isinstance(sym, VarSym):
-            if sym.constant:
-                self.error(
-                    "E203", f"'{target.name}' is a loop or value constant and cannot be assigned", target.span
-                )
-                return None
             if isinstance(sym.type, t.ArrayType | t.EventType):
                 self.error(
                     "E305", f"cannot assign to the {_kind(sym.type)} '{target.name}' as a whole", target.span
@@ -2104,10 +2098,6 @@ def _constant_int(expr: n.Expr) -> int | None:
     if value is None or not value.is_integer():
         return None
     return int(value)
-
-
-def _same_family(a: t.Type, b: t.Type) -> bool:
-    return type(a) is type(b) and isinstance(a, t.ScalarType | t.VectorType)
 
 
 def _binary_hint(op: str, a: t.Type, b: t.Type) -> str | None:

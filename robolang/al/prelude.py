@@ -108,20 +108,6 @@ FUNCTIONS: Mapping[str, str] = {
     "TORQUE": "TORQUE(axis VECTOR) → torque (wrist sensor about axis)",
 }
 
-#: MOVE clause names (WITH name = value), for messages and "did you mean".
-CLAUSES = (
-    "APPROACH",
-    "DEPARTURE",
-    "DURATION",
-    "SPEED_FACTOR",
-    "FORCE_FRAME",
-    "STIFFNESS",
-    "CONFIG",
-    "STRAIGHT",
-    "FORCE",
-    "TORQUE",
-)
-
 #: Arm configuration words accepted by WITH CONFIG (an extension for the PUMA).
 CONFIG_WORDS: Mapping[str, str] = {
     "lefty": "arm",

@@ -3,7 +3,7 @@
 Expressions are a handful of shapes: constants, globals (predeclared non-scalar values such as
 ``nilrot`` or ``station``), devices (arms and hands), variables, array elements, ``⊗``, and
 :class:`Apply` — every operator and built-in function as a named operation whose operand types
-the checker has already verified (``"frame_mul_trans"``, ``"sin"``, ``"force"`` …), so the
+the checker has already verified (``"pose_mul_pose"``, ``"sin"``, ``"force"`` …), so the
 executor dispatches on ``Apply.fn`` without re-deciding types. Statements are structured
 (no gotos). Both AL and AML lower to these nodes.
 """
@@ -380,7 +380,7 @@ class Unfix:
 
 @dataclass(frozen=True, slots=True)
 class ArmMonitor:
-    """A stand-alone monitor, active (unless deferred) until its enclosing block ends."""
+    """Arm (start watching) a stand-alone monitor: active, unless deferred, until its block ends."""
 
     monitor: Monitor
     span: Span = field(default=NO_SPAN, compare=False, repr=False)
