@@ -1,5 +1,7 @@
-"""The reserved words are written twice (the grammars' %declare lines and the Python tables that
-retype names into keywords); they must be the same sets, or a keyword would be lexed as a NAME."""
+"""The grammars' %declare'd keywords and the tables that retype names into keywords agree.
+
+A keyword missing from a table would be lexed as a NAME.
+"""
 
 from __future__ import annotations
 
