@@ -31,5 +31,6 @@ def test_every_al_keyword_is_in_the_reference_list_of_the_docs() -> None:
     from tests.conftest import REPO
 
     page = (REPO / "docs" / "pages" / "al-language.md").read_text(encoding="utf-8")
-    listed = set(re.search(r"Reserved words \(they cannot be names\): `([^`]*)`", page, re.S).group(1).split())
-    assert listed == set(AL_KEYWORDS)
+    found = re.search(r"Reserved words \(they cannot be names\): `([^`]*)`", page, re.S)
+    assert found is not None
+    assert set(found.group(1).split()) == set(AL_KEYWORDS)
