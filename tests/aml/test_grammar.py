@@ -565,3 +565,14 @@ def test_the_three_start_rules() -> None:
     assert parse_stmt("x = 1;") == assign("x", num("1"))
     assert parse_expr("x") == x
     assert syntax_error("x = 1;", "expr").code == "E100"
+
+
+def test_an_if_expression_inside_an_operation_asks_for_parentheses() -> None:
+    d = syntax_error("x = a + IF b THEN 1 ELSE 2;")
+    assert (d.code, d.span.column, d.hint) == ("E137", 9, "write (IF c THEN a ELSE b)")
+
+
+def test_a_negative_number_in_the_command_form_asks_for_parentheses() -> None:
+    d = syntax_error("(F -1);")
+    assert (d.code, d.span.column) == ("E116", 4)
+    assert d.hint is not None and "(F (-1))" in d.hint

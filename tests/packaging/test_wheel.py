@@ -36,6 +36,15 @@ def test_wheel_ships_grammars_and_models(tmp_path: Path) -> None:
     grammar, models = out.stdout.split()
     assert Path(grammar) == site / "robolang" / "grammars" / "common.lark"
     assert Path(models) == site / "robolang" / "kinematics" / "models"
+    # and both front ends parse with the packaged grammars (al.lark and aml.lark %import common)
+    probe = ("import robolang, robolang.al as al, robolang.aml as aml;"
+             "print(robolang.__file__);"
+             "print(al.check_text('x ← 2*inches').ok, aml.check_text('MOVE(<1, 4>, <10, 20>);').ok)")
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
+                         check=True, cwd=tmp_path, env={"PYTHONPATH": str(site)})
+    package, verdicts = out.stdout.splitlines()
+    assert Path(package).is_relative_to(site)
+    assert verdicts == "True True"
 
 
 def test_source_checkout_resolves_top_level_grammars() -> None:
