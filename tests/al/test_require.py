@@ -132,3 +132,10 @@ def test_check_text_resolves_require_from_the_working_folder(folder: Path) -> No
     assert checked.program is not None
     [hand] = [s for s in walk(checked.program) if isinstance(s, ir.Hand)]
     assert isinstance(hand.width, ir.Var) and hand.width.name == "width"
+
+
+def test_a_misplaced_require_after_an_include_without_requires_is_still_found(folder: Path) -> None:
+    # world.al never says REQUIRE; the search for misplaced REQUIREs in main.al must go on after it.
+    write(folder / "main.al", 'REQUIRE "world.al";\nIF TRUE THEN BEGIN REQUIRE "world.al" END;\n')
+    checked = check_file(Path("main.al"))
+    assert [(d.code, d.span.line, d.span.column) for d in checked.diagnostics] == [("E502", 2, 20)]
