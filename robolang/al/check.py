@@ -227,6 +227,7 @@ class Checker(Reporter):
         self.monitor_uids = itertools.count(1)
         self._typo_index: dict[str, set[str]] = {}
         self._dimension_spans: dict[str, Span] = {}
+        self._bad_dimensions: set[str] = set()
         # Variables whose open dimension was fixed after they were first referenced: the IR is
         # re-typed at the end so that each variable has one type throughout.
         self._refined: dict[int, VarSym] = {}
@@ -372,6 +373,8 @@ class Checker(Reporter):
         dim: Dim | None = None if open_dim else DIMENSIONLESS
         if spec.dim_word is not None:
             dim = self.dimensions.get(spec.dim_word.key)
+            if dim is None and spec.dim_word.key in self._bad_dimensions:
+                return t.ERROR
             if dim is None:
                 hint = self._did_you_mean(spec.dim_word.name, self.dimensions)
                 self.error(
@@ -447,6 +450,7 @@ class Checker(Reporter):
     def _declare_dimension(self, stmt: n.DimensionDecl) -> None:
         dim = self._dimension_expr(stmt.value)
         if dim is None:
+            self._bad_dimensions.add(stmt.name.key)  # already reported: no "unknown dimension" later
             return
         key = stmt.name.key
         if key in DIMENSION_WORDS:
@@ -480,14 +484,24 @@ class Checker(Reporter):
             if a is None or b is None:
                 return None
             return a * b if expr.op == "*" else a / b
-        if isinstance(expr, n.Binary) and expr.op == "^" and isinstance(expr.right, n.Number):
+        if isinstance(expr, n.Binary) and expr.op == "^":
             a = self._dimension_expr(expr.left)
-            if a is None or not expr.right.value.is_integer():
+            k = _constant_number(expr.right)
+            if a is None:
                 return None
-            return a ** int(expr.right.value)
+            if k is None or not (2 * k).is_integer():
+                self.error(
+                    "E208",
+                    "a dimension can only be raised to a whole or half constant power",
+                    expr.right.span if hasattr(expr.right, "span") else expr.span,
+                )
+                return None
+            from fractions import Fraction
+
+            return a ** Fraction(k).limit_denominator(2)
         self.error(
             "E208",
-            "a DIMENSION is built from dimension names with *, / and ^ (integer powers)",
+            "a DIMENSION is built from dimension names with *, / and ^ (whole or half powers)",
             getattr(expr, "span", NO_SPAN),
         )
         return None

@@ -130,9 +130,21 @@ class _Loader:
                 )
             )
             return None
-        except (OSError, UnicodeDecodeError) as exc:
+        except UnicodeDecodeError as exc:
             self.result.diagnostics.append(
-                error("E505", f"cannot read the REQUIRE'd file {stmt.path!r}: {exc}", stmt.span)
+                error(
+                    "E505",
+                    f"cannot read the REQUIRE'd file {stmt.path!r}: it is not UTF-8 text "
+                    f"({exc.reason} at byte {exc.start})",
+                    stmt.span,
+                )
+            )
+            return None
+        except OSError as exc:
+            self.result.diagnostics.append(
+                error(
+                    "E505", f"cannot read the REQUIRE'd file {stmt.path!r}: {exc.strerror or exc}", stmt.span
+                )
             )
             return None
         program = self.load(source)

@@ -406,6 +406,15 @@ class AlTransformer(SpanTransformer):
     @v_args(meta=True)
     def require(self, meta: Meta, children: list[Any]) -> n.Require:
         path = next(t for t in _tokens(children) if t.type == "STRING")
+        for word in (t for t in _tokens(children) if t.type == "NAME"):
+            if word.value.upper() != "SOURCE_FILE":  # SAIL's REQUIRE "f" SOURCE_FILE
+                self.diagnostics.append(
+                    error(
+                        "E506",
+                        f"after REQUIRE \"file\" only SOURCE_FILE may follow, not '{word.value}'",
+                        self._tok(word),
+                    )
+                )
         return n.Require(_unquote(path), self._span(meta))
 
     # ---- expressions --------------------------------------------------------------------
