@@ -1059,3 +1059,20 @@ def test_a_plain_array_takes_the_dimension_of_its_first_element_assignment(text:
     # Like a plain SCALAR variable; otherwise a[1] + a[2] adds a distance and an angle unnoticed.
     [d] = errors_of(text)
     assert (d.code, d.span.column) == ("E301", column)
+
+
+def test_dimension_declarations_take_half_and_negative_powers() -> None:
+    program = check_ok("DIMENSION rootlen = distance^0.5; DIMENSION perlen = distance^(-1);\n"
+                       "rootlen SCALAR r1; perlen SCALAR p1; r1 ← SQRT(4*inches); p1 ← 2/inches")
+    declared = {s.var.name: s.var.type for s in program.body if isinstance(s, ir.Declare)}
+    assert declared["r1"] == t.ScalarType(LENGTH ** Fraction(1, 2))
+    assert declared["p1"] == t.ScalarType(LENGTH ** -1)
+
+
+def test_a_failed_dimension_declaration_is_reported_once() -> None:
+    assert codes(check_text("DIMENSION odd = distance^0.3; odd SCALAR o1;")) == ["E208"]
+
+
+def test_only_source_file_may_follow_a_required_file_name() -> None:
+    [d] = [d for d in check_text('REQUIRE "f.al" banana;').diagnostics if d.code == "E506"]
+    assert (d.span.column, d.span.end_column) == (16, 22)
