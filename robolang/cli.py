@@ -272,6 +272,7 @@ def _cmd_check(args: argparse.Namespace) -> int:
     everything: list[dict[str, object]] = []
     if args.robot is not None:
         _load_robot(args.robot)  # an unknown model is a usage error before any file is read
+
     def unusable(message: str) -> None:
         nonlocal worst
         print(f"robolang: error: {message}", file=sys.stderr)
