@@ -9,6 +9,7 @@ diagnostics and hands back an error-typed IR value so that one mistake does not 
 from __future__ import annotations
 
 import contextlib
+import difflib
 import gc
 import sys
 from collections.abc import Callable, Iterable, Iterator
@@ -133,3 +134,27 @@ def too_deep(source: SourceFile) -> Diagnostic:
         Span(source.name, 1, 1, 1, 2),
         hint="split long expressions and deeply nested blocks into smaller pieces",
     )
+
+
+def with_article(text: str) -> str:
+    """``text`` with its indefinite article: "a distance SCALAR", "an angle", "an EVENT"."""
+    return ("an " if text[:1].lower() in "aeiou" else "a ") + text
+
+
+def did_you_mean(
+    word: str, candidates: Iterable[str], n: int = 3, show: Callable[[str], str] = str
+) -> str | None:
+    """The hint "did you mean 'x' or 'y'?" for names close to ``word`` (case-insensitive), or None."""
+    close = difflib.get_close_matches(word.lower(), [c.lower() for c in candidates], n=n, cutoff=0.7)
+    if not close:
+        return None
+    return "did you mean " + " or ".join(repr(show(c)) for c in close) + "?"
+
+
+def by_position(diagnostics: Iterable[Diagnostic]) -> tuple[Diagnostic, ...]:
+    """Diagnostics in reading order: by file (in the order first seen), line, column."""
+    items = list(diagnostics)
+    files: dict[str, int] = {}
+    for d in items:
+        files.setdefault(d.span.file, len(files))
+    return tuple(sorted(items, key=lambda d: (files[d.span.file], d.span.line, d.span.column)))

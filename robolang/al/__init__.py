@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from robolang.diagnostics import Diagnostic
-from robolang.frontend import TooDeep, front_end_pass, too_deep
+from robolang.frontend import TooDeep, by_position, front_end_pass, too_deep
 from robolang.ir import nodes as ir
 from robolang.source import SourceFile
 
@@ -35,20 +34,11 @@ def check_source(source: SourceFile, strict: bool = False, allow_outside: bool =
         with front_end_pass():
             loaded = load(source, allow_outside=allow_outside)
             if loaded.program is None or any(d.is_error for d in loaded.diagnostics):
-                return Checked(None, _by_position(loaded.diagnostics), loaded.sources)
+                return Checked(None, by_position(loaded.diagnostics), loaded.sources)
             result = check_program(loaded.program, tuple(loaded.sources), strict, loaded.diagnostics)
-            return Checked(result.program, _by_position(result.diagnostics), loaded.sources)
+            return Checked(result.program, by_position(result.diagnostics), loaded.sources)
     except TooDeep:
         return Checked(None, (too_deep(source),), {source.name: source})
-
-
-def _by_position(diagnostics: Iterable[Diagnostic]) -> tuple[Diagnostic, ...]:
-    """Diagnostics in reading order: by file (in the order first seen), line, column."""
-    items = list(diagnostics)
-    files: dict[str, int] = {}
-    for d in items:
-        files.setdefault(d.span.file, len(files))
-    return tuple(sorted(items, key=lambda d: (files[d.span.file], d.span.line, d.span.column)))
 
 
 def check_text(text: str, name: str = "<input>", strict: bool = False) -> Checked:

@@ -32,7 +32,7 @@ from robolang.al.prelude import (
 )
 from robolang.al.syntax_errors import decimal_comma_error
 from robolang.diagnostics import Diagnostic, Severity
-from robolang.frontend import Reporter
+from robolang.frontend import Reporter, did_you_mean, with_article
 from robolang.ir import nodes as ir, types as t
 from robolang.ir.types import dim_text
 from robolang.source import NO_SPAN, Span
@@ -157,16 +157,16 @@ def _kind(ty: t.Type) -> str:
     return str(ty)
 
 
-def _a(text: str) -> str:
-    """``text`` with its indefinite article: "a distance SCALAR", "an angle", "an EVENT"."""
-    return ("an " if text[:1].lower() in "aeiou" else "a ") + text
+def _a_kind(ty: t.Type) -> str:
+    """A type with its article, for messages: "a distance SCALAR", "an EVENT"."""
+    return with_article(_kind(ty))
 
 
 def _dim_phrase(dim: Dim | None) -> str:
     """A dimension with its article for messages: "a distance", "an angle", "a plain number"."""
     if dim == DIMENSIONLESS:
         return "a plain number"
-    return _a(dim_text(dim))
+    return with_article(dim_text(dim))
 
 
 def _is_scalar(ty: t.Type) -> bool:
@@ -259,10 +259,7 @@ class Checker(Reporter):
         return sorted(names)
 
     def _did_you_mean(self, word: str, candidates: Iterable[str]) -> str | None:
-        close = difflib.get_close_matches(word.lower(), [c.lower() for c in candidates], n=3, cutoff=0.7)
-        if not close:
-            return None
-        return "did you mean " + " or ".join(repr(c) for c in close) + "?"
+        return did_you_mean(word, candidates)
 
     def _implicit_scope(self) -> Scope:
         for scope in reversed(self.scopes):
@@ -512,7 +509,9 @@ class Checker(Reporter):
             _is_scalar(value.type) and _dim_of(value.type) in (None, DIMENSIONLESS)
         ):
             return self.error(
-                "E307", f"an index or bound must be a plain number, not {_a(_kind(value.type))}", expr.span
+                "E307",
+                f"an index or bound must be a plain number, not {_a_kind(value.type)}",
+                expr.span,
             )
         constant = _constant_number(expr)
         if constant is not None and not constant.is_integer():
@@ -649,7 +648,7 @@ class Checker(Reporter):
             )
             return None
         if isinstance(value_type, t.StringType | t.ArrayType | t.EventType):
-            self.error("E305", f"{_a(_kind(value_type))} cannot be assigned to a variable", target.span)
+            self.error("E305", f"{_a_kind(value_type)} cannot be assigned to a variable", target.span)
             return None
         close = self._typo_of(target.name.lower())
         if close:
@@ -688,7 +687,7 @@ class Checker(Reporter):
             if not ok:
                 self.error(
                     "E301",
-                    f"'{sym.name}' is {_a(_kind(target))}; the value is {_a(_kind(value))}",
+                    f"'{sym.name}' is {_a_kind(target)}; the value is {_a_kind(value)}",
                     span,
                     notes=_declared_here(sym),
                 )
@@ -705,7 +704,7 @@ class Checker(Reporter):
             return
         self.error(
             "E305",
-            f"cannot assign {_a(_kind(value))} to '{sym.name}', {_a(_kind(target))}",
+            f"cannot assign {_a_kind(value)} to '{sym.name}', {_a_kind(target)}",
             span,
             notes=_declared_here(sym),
         )
@@ -748,7 +747,9 @@ class Checker(Reporter):
                 continue
             if not _is_scalar(part.type):
                 self.error(
-                    "E309", f"the {what} of a FOR must be a scalar, not {_a(_kind(part.type))}", part.span
+                    "E309",
+                    f"the {what} of a FOR must be a scalar, not {_a_kind(part.type)}",
+                    part.span,
                 )
                 continue
             before = dim
@@ -756,7 +757,7 @@ class Checker(Reporter):
             if not ok:
                 self.error(
                     "E301",
-                    f"the {what} of this FOR is {_a(_kind(part.type))}, but its {fixed_by} is "
+                    f"the {what} of this FOR is {_a_kind(part.type)}, but its {fixed_by} is "
                     f"{_dim_phrase(dim)}",
                     part.span,
                 )
@@ -766,7 +767,7 @@ class Checker(Reporter):
         if isinstance(declared, VarSym) and not isinstance(declared.type, t.ScalarType | t.ErrorType):
             self.error(
                 "E309",
-                f"the FOR variable '{stmt.var.name}' must be a SCALAR, not {_a(_kind(declared.type))}",
+                f"the FOR variable '{stmt.var.name}' must be a SCALAR, not {_a_kind(declared.type)}",
                 stmt.var.span,
                 notes=_declared_here(declared),
             )
@@ -784,7 +785,7 @@ class Checker(Reporter):
         ):
             self.error(
                 "E309",
-                f"a CASE selector must be a plain number, not {_a(_kind(selector.type))}",
+                f"a CASE selector must be a plain number, not {_a_kind(selector.type)}",
                 stmt.selector.span,
             )
         arms: list[ir.CaseArm] = []
@@ -901,7 +902,7 @@ class Checker(Reporter):
         if not _err_t(value.type) and not isinstance(value.type, t.EventType):
             return self.error(
                 "E311",
-                f"{what} needs an EVENT, not {_a(_kind(value.type))}",
+                f"{what} needs an EVENT, not {_a_kind(value.type)}",
                 expr.span,
                 "declare one: EVENT name",
             )
@@ -942,7 +943,9 @@ class Checker(Reporter):
         if stmt.value is None:
             if proc.result is not None:
                 self.error(
-                    "E413", f"'{proc.name}' returns {_a(_kind(proc.result))}: write RETURN(value)", stmt.span
+                    "E413",
+                    f"'{proc.name}' returns {_a_kind(proc.result)}: write RETURN(value)",
+                    stmt.span,
                 )
             return [ir.Return(None, stmt.span)]
         value = self.expr(stmt.value)
@@ -956,7 +959,7 @@ class Checker(Reporter):
         elif not _err_t(value.type) and not self._fits(proc.result, value.type):
             self.error(
                 "E305",
-                f"'{proc.name}' returns {_a(_kind(proc.result))}, not {_a(_kind(value.type))}",
+                f"'{proc.name}' returns {_a_kind(proc.result)}, not {_a_kind(value.type)}",
                 stmt.value.span,
             )
         return [ir.Return(value, stmt.span)]
@@ -1042,8 +1045,7 @@ class Checker(Reporter):
             elif not self._fits(ptype, value.type):
                 self.error(
                     "E305",
-                    f"argument '{pname}' of '{sym.name}' must be {_a(_kind(ptype))}, "
-                    f"not {_a(_kind(value.type))}",
+                    f"argument '{pname}' of '{sym.name}' must be {_a_kind(ptype)}, not {_a_kind(value.type)}",
                     arg.span,
                 )
             out.append(value)
@@ -1132,7 +1134,7 @@ class Checker(Reporter):
         if stmt.at is not None:
             at = self.expr(stmt.at)
             if not _err_t(at.type) and not t.is_pose(at.type):
-                self.error("E304", f"AT needs a TRANS (or FRAME), not {_a(_kind(at.type))}", stmt.at.span)
+                self.error("E304", f"AT needs a TRANS (or FRAME), not {_a_kind(at.type)}", stmt.at.span)
         if stmt.mode is None:
             self.warn(
                 "W301",
@@ -1175,7 +1177,7 @@ class Checker(Reporter):
         if not _err_t(target.type) and not t.is_pose(target.type):
             self.error(
                 "E402",
-                f"a MOVE destination must be a FRAME or TRANS, not {_a(_kind(target.type))}",
+                f"a MOVE destination must be a FRAME or TRANS, not {_a_kind(target.type)}",
                 stmt.target.span,
                 hint="a location relative to here is ⊗ + vector, e.g. ⊗ - 1*Z*inches",
             )
@@ -1234,7 +1236,9 @@ class Checker(Reporter):
         pose = self.expr(point.point)
         if not _err_t(pose.type) and not t.is_pose(pose.type):
             self.error(
-                "E402", f"a VIA point must be a FRAME or TRANS, not {_a(_kind(pose.type))}", point.point.span
+                "E402",
+                f"a VIA point must be a FRAME or TRANS, not {_a_kind(pose.type)}",
+                point.point.span,
             )
         duration = velocity = None
         items: list[n.Expr] = []
@@ -1274,11 +1278,10 @@ class Checker(Reporter):
         self, clause: n.With, parts: _MoveParts, seen: dict[str, Span], forces: list[ir.ForceSpec]
     ) -> None:
         first, rest = clause.items[0], clause.items[1:]
-        for left, right in itertools.pairwise(clause.items):
-            comma = _decimal_comma(left, right)
-            if comma is not None:  # WITH DURATION = 1,5*segundos (the seed's decimal comma)
-                self.diagnostics.append(comma)
-                return
+        comma = first_decimal_comma(clause.items)
+        if comma is not None:  # WITH DURATION = 1,5*segundos (the seed's decimal comma)
+            self.diagnostics.append(comma)
+            return
         if clause.frame_mode is not None and not (
             isinstance(first, n.Binary)
             and isinstance(first.left, n.Name)
@@ -1353,7 +1356,11 @@ class Checker(Reporter):
         elif word == "FORCE_FRAME":
             frame = self.expr(value_node)
             if not _err_t(frame.type) and not t.is_pose(frame.type):
-                self.error("E304", f"FORCE_FRAME needs a FRAME, not {_a(_kind(frame.type))}", value_node.span)
+                self.error(
+                    "E304",
+                    f"FORCE_FRAME needs a FRAME, not {_a_kind(frame.type)}",
+                    value_node.span,
+                )
             parts.force_frame = frame
             mode = "world"
             if clause.frame_mode is not None:
@@ -1430,7 +1437,7 @@ class Checker(Reporter):
                 return ir.Deproach(value, "direction", node.span)
         self.error(
             "E302",
-            f"{word} needs a distance VECTOR, a direction, or a FRAME, not {_a(_kind(ty))}",
+            f"{word} needs a distance VECTOR, a direction, or a FRAME, not {_a_kind(ty)}",
             node.span,
             hint="e.g. 3*zhat*inches, or Z WRT feeder for a direction (3 inches)",
         )
@@ -1446,14 +1453,16 @@ class Checker(Reporter):
             return axis
         if not isinstance(axis.type, t.VectorType):
             return self.error(
-                "E302", f"{what} needs a VECTOR axis such as Z or xhat, not {_a(_kind(axis.type))}", node.span
+                "E302",
+                f"{what} needs a VECTOR axis such as Z or xhat, not {_a_kind(axis.type)}",
+                node.span,
             )
         if isinstance(axis, ir.Global) and axis.name in ("nilvect", "nildeproach"):
             return self.error("E302", f"{what} needs a direction; the zero vector has none", node.span)
         if axis.type.dim not in (None, DIMENSIONLESS):
             return self.error(
                 "E301",
-                f"{what} is a direction, without dimension, not {_a(_kind(axis.type))}",
+                f"{what} is a direction, without dimension, not {_a_kind(axis.type)}",
                 node.span,
                 hint="write the axis alone: Z, xhat, or a unit vector",
             )
@@ -1467,7 +1476,7 @@ class Checker(Reporter):
         ):
             return self.error(
                 "E306",
-                f"the condition of {what} must be a comparison or a truth value, not {_a(_kind(value.type))}",
+                f"the condition of {what} must be a comparison or a truth value, not {_a_kind(value.type)}",
                 node.span,
             )
         return value
@@ -1478,9 +1487,7 @@ class Checker(Reporter):
         if _err_t(ty):
             return value
         if not isinstance(ty, t.ScalarType):
-            return self.error(
-                "E302", f"{what} needs {_dim_phrase(dim)} SCALAR, not {_a(_kind(ty))}", node.span
-            )
+            return self.error("E302", f"{what} needs {_dim_phrase(dim)} SCALAR, not {_a_kind(ty)}", node.span)
         if not _unify(ty.dim, dim)[0]:
             hint = _UNIT_HINT if ty.dim == DIMENSIONLESS else None
             return self.error(
@@ -1588,7 +1595,7 @@ class Checker(Reporter):
         if node.op == "NOT":
             if _is_scalar(ty) and _dim_of(ty) in (None, DIMENSIONLESS):
                 return ir.Apply("not", (operand,), t.TRUTH, node.span)
-            return self.error("E306", f"NOT needs a truth value, not {_a(_kind(ty))}", node.span)
+            return self.error("E306", f"NOT needs a truth value, not {_a_kind(ty)}", node.span)
         if node.op == "+":
             if isinstance(ty, t.ScalarType | t.VectorType):
                 return operand
@@ -1600,7 +1607,7 @@ class Checker(Reporter):
             return ir.Apply("neg_v", (operand,), ty, node.span)
         return self.error(
             "E303",
-            f"cannot negate {_a(_kind(ty))}",
+            f"cannot negate {_a_kind(ty)}",
             node.span,
             hint="INV(…) inverts a ROT, FRAME or TRANS" if not isinstance(ty, t.StringType) else None,
         )
@@ -1616,9 +1623,7 @@ class Checker(Reporter):
             return ir.Apply("norm", (operand,), t.ScalarType(ty.dim), node.span)
         if isinstance(ty, t.RotType):
             return ir.Apply("rot_angle", (operand,), t.ScalarType(ANGLE), node.span)
-        return self.error(
-            "E303", f"|…| takes a scalar, a vector or a rotation, not {_a(_kind(ty))}", node.span
-        )
+        return self.error("E303", f"|…| takes a scalar, a vector or a rotation, not {_a_kind(ty)}", node.span)
 
     def binary(self, node: n.Binary) -> ir.Expr:
         op = node.op
@@ -1633,7 +1638,7 @@ class Checker(Reporter):
             return ir.Const(0.0, t.ERROR, "", node.span)
         result = self._binary_type(op, left, right, node)
         if result is None:
-            x, y = _a(_kind(a)), _a(_kind(b))
+            x, y = _a_kind(a), _a_kind(b)
             text = {
                 "+": f"cannot add {x} and {y}",
                 "-": f"cannot subtract {y} from {x}",
@@ -1696,7 +1701,7 @@ class Checker(Reporter):
                 if vec_dim not in (None, LENGTH):
                     self.error(
                         "E301",
-                        f"a frame moves by a distance vector, not {_a(dim_text(vec_dim))} vector",
+                        f"a frame moves by a distance vector, not {with_article(dim_text(vec_dim))} vector",
                         node.op_span,
                         hint="multiply the vector by a length unit, e.g. 2*Z*inches",
                     )
@@ -1724,7 +1729,8 @@ class Checker(Reporter):
                 if db not in (None, LENGTH):
                     self.error(
                         "E301",
-                        f"a FRAME or TRANS maps points (distance vectors), not {_a(dim_text(db))} vector",
+                        "a FRAME or TRANS maps points (distance vectors), not "
+                        f"{with_article(dim_text(db))} vector",
                         node.op_span,
                         hint="to rotate a direction use v WRT frame",
                     )
@@ -1805,11 +1811,10 @@ class Checker(Reporter):
         def arity(*counts: int) -> bool:
             if len(args) in counts:
                 return True
-            for left, right in itertools.pairwise(node.args):
-                comma = _decimal_comma(left, right)
-                if comma is not None:  # VECTOR(1, 2,5, 3): the seed's decimal comma
-                    self.diagnostics.append(comma)
-                    return False
+            comma = first_decimal_comma(node.args)
+            if comma is not None:  # VECTOR(1, 2,5, 3): the seed's decimal comma
+                self.diagnostics.append(comma)
+                return False
             self.error(
                 "E313",
                 f"{name} takes {' or '.join(map(str, counts))} argument(s), got {len(args)}",
@@ -1821,7 +1826,7 @@ class Checker(Reporter):
         def bad(i: int, want: str) -> ir.Const:
             return self.error(
                 "E302",
-                f"argument {i + 1} of {name} must be {want}, not {_a(_kind(args[i].type))}",
+                f"argument {i + 1} of {name} must be {want}, not {_a_kind(args[i].type)}",
                 node.args[i].span,
                 hint=sig,
             )
@@ -2041,20 +2046,30 @@ def _labelled_monitors(stmt: n.Stmt) -> Iterable[n.Labelled]:
             yield from _labelled_monitors(s)
 
 
-def _leaf(expr: n.Expr, side: str) -> n.Expr:
-    while isinstance(expr, n.Binary):
-        expr = expr.left if side == "left" else expr.right
+def _leaf(expr: object, side: str) -> object:
+    # Any binary node (AL's or AML's) has .left and .right.
+    while hasattr(expr, "left") and hasattr(expr, "right"):
+        expr = getattr(expr, side)
     return expr
 
 
-def _decimal_comma(left: n.Expr, right: n.Expr) -> Diagnostic | None:
-    """E102 when two items of a list are ``digits,digits`` with nothing between (``1,5``)."""
+def decimal_comma(left: object, right: object) -> Diagnostic | None:
+    """E102 when two items of a list (AL or AML nodes) are ``digits,digits`` with nothing between."""
     a, b = _leaf(left, "right"), _leaf(right, "left")
     if not (isinstance(a, n.Number) and isinstance(b, n.Number) and a.text.isdigit() and b.text.isdigit()):
         return None
     if a.span.end_line != b.span.line or b.span.column != a.span.end_column + 1:
         return None
     return decimal_comma_error(a.span.file, a.span.line, a.span.column, a.text, b.text)
+
+
+def first_decimal_comma(items: Sequence[object]) -> Diagnostic | None:
+    """The first decimal comma between neighbouring items (``VECTOR(1, 2,5, 3)``), if any."""
+    for left, right in itertools.pairwise(items):
+        comma = decimal_comma(left, right)
+        if comma is not None:
+            return comma
+    return None
 
 
 def _declared_here(sym: VarSym) -> tuple[tuple[Span, str], ...]:

@@ -6,7 +6,7 @@ from pathlib import Path
 
 from robolang.al import Checked
 from robolang.diagnostics import RobolangError
-from robolang.frontend import TooDeep, front_end_pass, too_deep
+from robolang.frontend import TooDeep, by_position, front_end_pass, too_deep
 from robolang.source import SourceFile
 
 #: The robot an AML program is checked for when none is named: the seed's AML is the RS-1's.
@@ -26,8 +26,7 @@ def check_source(source: SourceFile, robot: str = DEFAULT_ROBOT, strict: bool = 
             except RobolangError as exc:
                 return Checked(None, exc.diagnostics, {source.name: source})
             result = check_program(program, robot, (source.name,), strict)
-            ordered = tuple(sorted(result.diagnostics, key=lambda d: (d.span.line, d.span.column)))
-            return Checked(result.program, ordered, {source.name: source})
+            return Checked(result.program, by_position(result.diagnostics), {source.name: source})
     except TooDeep:
         return Checked(None, (too_deep(source),), {source.name: source})
 

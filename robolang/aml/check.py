@@ -10,12 +10,11 @@ degrees are multiplied out per joint), so the executor sees the same motions as 
 
 from __future__ import annotations
 
-import difflib
 import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from robolang.al.check import Scope, VarSym, _decimal_comma
+from robolang.al.check import Scope, VarSym, decimal_comma, first_decimal_comma
 from robolang.aml import nodes as n
 from robolang.aml.parser import KEYWORDS
 from robolang.aml.prelude import (
@@ -28,7 +27,7 @@ from robolang.aml.prelude import (
     STATEMENT_ROUTINES,
 )
 from robolang.diagnostics import Diagnostic, Severity
-from robolang.frontend import Reporter
+from robolang.frontend import Reporter, did_you_mean, with_article
 from robolang.ir import nodes as ir, types as t
 from robolang.source import NO_SPAN, Span
 from robolang.units import INCH, LENGTH
@@ -92,10 +91,6 @@ def _arm(span: Span) -> ir.Device:
     return ir.Device("barm", "arm", t.FRAME, span)
 
 
-def _a(text: str) -> str:
-    return ("an " if text[:1].lower() in "aeiou" else "a ") + text
-
-
 class AmlChecker(Reporter):
     """Checks one AML program against one robot (see the module doc)."""
 
@@ -115,16 +110,7 @@ class AmlChecker(Reporter):
         self.monitor_vars: set[int] = set()
 
     def _did_you_mean(self, word: str, candidates: Sequence[str]) -> str | None:
-        close = difflib.get_close_matches(word.lower(), [c.lower() for c in candidates], n=2, cutoff=0.7)
-        return (
-            (
-                "did you mean "
-                + " or ".join(repr(c.upper() if c.upper() in ROUTINES else c) for c in close)
-                + "?"
-            )
-            if close
-            else None
-        )
+        return did_you_mean(word, candidates, n=2, show=lambda c: c.upper() if c.upper() in ROUTINES else c)
 
     # ---- names ------------------------------------------------------------------------
     def lookup(self, key: str) -> VarSym | None:
@@ -365,11 +351,10 @@ class AmlChecker(Reporter):
         lo, hi = ROUTINES[call.name.upper()]
         if lo <= len(call.args) <= hi:
             return True
-        for left, right in itertools.pairwise(call.args):
-            comma = _decimal_comma(left, right)  # type: ignore[arg-type]
-            if comma is not None:
-                self.diagnostics.append(comma)
-                return False
+        comma = first_decimal_comma(call.args)
+        if comma is not None:
+            self.diagnostics.append(comma)
+            return False
         want = str(lo) if lo == hi else f"{lo} to {hi}"
         self.error("E313", f"{call.name.upper()} takes {want} argument(s), got {len(call.args)}", call.span)
         return False
@@ -467,7 +452,7 @@ class AmlChecker(Reporter):
                     )
                     return []
             elif isinstance(third, n.Number):
-                comma = _decimal_comma(goal_node, third)  # type: ignore[arg-type]
+                comma = decimal_comma(goal_node, third)
                 if comma is not None:
                     self.diagnostics.append(comma)
                 else:
@@ -484,7 +469,7 @@ class AmlChecker(Reporter):
                     if not isinstance(g.type, t.MonitorType | t.DynamicType | t.ErrorType):
                         self.error(
                             "E604",
-                            f"{name} stops on monitors; this is {_a(str(g.type))}",
+                            f"{name} stops on monitors; this is {with_article(str(g.type))}",
                             node.span,
                             hint="make one with MONITOR(<sensors>, type, low, high)",
                         )
@@ -501,7 +486,7 @@ class AmlChecker(Reporter):
             if not isinstance(goal.type, t.FrameType | t.TransType | t.DynamicType | t.ErrorType):
                 self.error(
                     "E603",
-                    f"MOVE(ARM, …) needs a frame, not {_a(str(goal.type))}",
+                    f"MOVE(ARM, …) needs a frame, not {with_article(str(goal.type))}",
                     goal_node.span,
                     hint="a frame is <<x, y, z>, EULERROT(<a, b, c>)>",
                 )

@@ -20,7 +20,10 @@ _READABLE = {
     "EQ_SYM": "'='",
     "MORETHAN": "'>'",
     "LESSTHAN": "'<'",
-    "$END": "the end of the file", "ADDOP": "'+' or '-'", "MULOP": "'*' or '/'", "NE_SYM": "'<>'",
+    "$END": "the end of the file",
+    "ADDOP": "'+' or '-'",
+    "MULOP": "'*' or '/'",
+    "NE_SYM": "'<>'",
     "DOLLAR": "'$'",
 }
 _STATEMENT_WORDS = frozenset({"IF", "WHILE", "REPEAT", "BEGIN", "RETURN", "NAME", "LPAR"})
@@ -60,11 +63,19 @@ def explain(exc: UnexpectedInput, source: SourceFile, parser: Lark) -> Diagnosti
     span = source.end_span() if at_end else _point(source, tok.line, tok.column, len(tok.value))
     acceptable = set(exc.accepts or exc.expected)
     if tok.type == "IF" and {"NAME", "NUMBER"} <= acceptable:
-        return error("E137", "an IF expression inside an operation needs parentheses", span,
-                     hint="write (IF c THEN a ELSE b)")
+        return error(
+            "E137",
+            "an IF expression inside an operation needs parentheses",
+            span,
+            hint="write (IF c THEN a ELSE b)",
+        )
     if tok.type == "ADDOP" and "RPAR" in acceptable and "COMMA" not in acceptable:
-        return error("E116", "missing ')'", span,
-                     hint="in the command form (NAME arg arg) a negative number needs parentheses: (F (-1))")
+        return error(
+            "E116",
+            "missing ')'",
+            span,
+            hint="in the command form (NAME arg arg) a negative number needs parentheses: (F (-1))",
+        )
     if tok.type in KEYWORDS and "NAME" in acceptable:
         return error(
             "E124",
