@@ -49,6 +49,16 @@ def _number(text: str, what: str) -> float:
     return value
 
 
+def _positive_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(value) or value <= 0:
+        raise argparse.ArgumentTypeError(f"must be a positive number, not {text}")
+    return value
+
+
 def _load_robot(name: str) -> Robot:
     from robolang.kinematics.robot import RobotModelError, robot
 
@@ -327,6 +337,106 @@ def _cmd_check(args: argparse.Namespace) -> int:
     return worst
 
 
+# ------------------------------------------------------------------------------ run
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from robolang.diagnostics import render_all
+    from robolang.runtime.executor import RunEvent, RunOptions, RunResult
+    from robolang.runtime.report import report
+    from robolang.runtime.run import DEFAULT_CELLS, check_for_run, execute, with_robot
+    from robolang.workcell.cell import CellError, load_cell
+
+    path = Path(args.file)
+    dialect = args.dialect or path.suffix.lower().lstrip(".")
+    if path.is_dir():
+        raise UsageError(f"cannot read {args.file}: it is a folder")
+    if dialect not in ("al", "aml"):
+        raise UsageError(
+            f"{args.file}: cannot tell the language from the extension; use .al or .aml, or --dialect")
+    if args.backend == "bullet":
+        raise UsageError("the PyBullet backend is not built yet; use --backend kinematic")
+    if args.max_sim_time <= 0:
+        raise UsageError("--max-sim-time must be positive")
+    if not 1 <= args.tick_hz <= 10000:
+        raise UsageError("--tick-hz must be between 1 and 10000")
+    if args.robot is not None:
+        _load_robot(args.robot)
+    try:
+        cell = load_cell(args.cell or DEFAULT_CELLS[dialect])
+        if args.robot is not None:
+            cell = with_robot(cell, args.robot)
+    except CellError as exc:
+        raise UsageError(str(exc)) from None
+    report_path = Path(args.report) if args.report else None
+
+    def write_report(doc: dict[str, object]) -> None:
+        if report_path is not None:
+            try:
+                report_path.write_text(json.dumps(doc, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
+            except OSError as exc:
+                print(f"robolang: error: cannot write the report {report_path}: {exc.strerror}",
+                      file=sys.stderr)
+
+    def failed_report(status: str, message: str, code: int,
+                      diagnostics: list[dict[str, object]]) -> dict[str, object]:
+        return {"program": args.file, "backend": args.backend, "cell": cell.name, "status": status,
+                "message": message, "exit_code": code, "sim_time_s": 0.0, "statements_executed": 0,
+                "final": None, "arms": {}, "objects": {}, "events": [], "diagnostics": diagnostics}
+
+    try:
+        program, diagnostics, sources = check_for_run(path, dialect, args.robot)
+    except FileNotFoundError:
+        raise UsageError(f"cannot read {args.file}: no such file") from None
+    except UnicodeDecodeError as exc:
+        raise UsageError(
+            f"cannot read {args.file}: it is not UTF-8 text ({exc.reason} at byte {exc.start})") from None
+    except OSError as exc:
+        raise UsageError(f"cannot read {args.file}: {exc.strerror or exc}") from None
+    if diagnostics:
+        print(render_all(diagnostics, sources), file=sys.stderr)
+        print(file=sys.stderr)
+    errors = [d for d in diagnostics if d.is_error]
+    if errors or program is None:
+        write_report(failed_report("error", f"{len(errors)} error(s) before running", EXIT_PROGRAM_ERROR,
+                                   [d.to_json() for d in diagnostics]))
+        print(f"{args.file}: {len(errors)} error{'s' if len(errors) != 1 else ''}; not run", file=sys.stderr)
+        return EXIT_PROGRAM_ERROR
+
+    def show(event: RunEvent) -> None:
+        if event.kind == "print":
+            print(event.text, flush=True)
+        elif event.kind == "prompt":
+            print(event.text, flush=True)
+        elif event.kind == "trace":
+            print(f"{event.t_s:9.3f} s  {event.file}:{event.line}  {event.text}", flush=True)
+        elif event.kind == "monitor" and args.trace:
+            print(f"{event.t_s:9.3f} s  {event.file}:{event.line}  ** {event.text}", flush=True)
+
+    options = RunOptions(tick_hz=args.tick_hz, max_sim_time=args.max_sim_time, trace=args.trace,
+                         answers=tuple(args.answer or ()))
+    try:
+        result: RunResult = execute(program, cell, args.backend, options, show, sources)
+    except Exception:
+        write_report(failed_report("error", "internal error", EXIT_INTERNAL, []))
+        raise
+    write_report(report(result, args.file, args.backend, cell.name))
+    if result.diagnostics:
+        print(render_all(result.diagnostics, sources), file=sys.stderr)
+    summary = f"{result.sim_time:.3f} s simulated, {result.statements} statements"
+    if result.status == "aborted":
+        event = result.events[-1] if result.events else None
+        where = f" at {event.file}:{event.line}" if event else ""
+        print(f"{args.file}: aborted{where}: {result.message} ({summary})", file=sys.stderr)
+    elif result.status == "error":
+        print(f"{args.file}: run-time error ({summary})", file=sys.stderr)
+    else:
+        print(f"{args.file}: ok ({summary})", file=sys.stderr)
+    return result.exit_code
+
+
 # ------------------------------------------------------------------------------ parser
 
 
@@ -350,6 +460,23 @@ def build_parser() -> argparse.ArgumentParser:
                    help="let REQUIRE reach files outside the program's folder")
     p.add_argument("--robot", help="AML: the robot whose joints the program moves (default rs1)")
     p.set_defaults(func=_cmd_check)
+
+    p = sub.add_parser("run", help="run a program on a simulated workcell")
+    p.add_argument("file", metavar="FILE", help=".al or .aml program file")
+    p.add_argument("--backend", choices=("kinematic", "bullet"), default="kinematic",
+                   help="kinematic (exact tracking, scripted forces; the default until PyBullet lands)")
+    p.add_argument("--cell", help="workcell name or .toml file (default: 'default' for AL, 'rs1' for AML)")
+    p.add_argument("--robot", help="replace the cell's first arm by this robot model")
+    p.add_argument("--dialect", choices=("al", "aml"), help="the language (default: from the extension)")
+    p.add_argument("--report", metavar="OUT.json", help="write the run report (JSON, mm and degrees)")
+    p.add_argument("--trace", action="store_true", help="print each executed statement with the sim time")
+    p.add_argument("--max-sim-time", type=_positive_float, default=3600.0, metavar="S",
+                   help="stop a run after S seconds of simulated time (default 3600)")
+    p.add_argument("--tick-hz", type=_positive_float, default=240.0, metavar="HZ",
+                   help="control tick rate (default 240)")
+    p.add_argument("--answer", action="append", metavar="TEXT",
+                   help="the operator's answer to a PROMPT (repeat for several)")
+    p.set_defaults(func=_cmd_run)
 
     p = sub.add_parser("robots", help="list the robot models")
     p.add_argument("--json", action="store_true", help="print JSON")

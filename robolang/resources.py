@@ -39,3 +39,14 @@ def grammar_path(name: str) -> Path:
 def models_dir() -> Path:
     """The folder of the robot model files (``*.toml``)."""
     return _PACKAGE_DIR / "kinematics" / "models"
+
+
+def cells_dir() -> Path:
+    """The folder of the shipped workcell files: ``programs/cells`` (``robolang/cells`` in a wheel)."""
+    for candidate in (_PACKAGE_DIR / "cells", _PACKAGE_DIR.parent / "programs" / "cells"):
+        if candidate.is_dir():
+            return candidate
+    raise ResourceNotFoundError(
+        f"robolang's workcells are missing (looked in {_PACKAGE_DIR / 'cells'} and "
+        f"{_PACKAGE_DIR.parent / 'programs' / 'cells'}); reinstall robolang"
+    )

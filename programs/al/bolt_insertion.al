@@ -22,7 +22,8 @@ BEGIN "insertar tornillo"
   largo ← 1*pulgadas;
   { the hand points down (z of the hand = -z of the table) and holds the bolt by its head }
   agarre ← FRAME(ROT(X,180*grad), POS(cabeza_tornillo));
-  sobre_taladro ← FRAME(ROT(X,180*grad), POS(taladro_bloque) + 3*Z*pulgadas);
+  { the bolt stands upright (its tip frame as in the feeder) three inches over the hole }
+  sobre_taladro ← taladro_bloque + 3*Z*pulgadas;
   intentos ← 0;
   agarrado ← FALSE;
 
@@ -48,7 +49,7 @@ BEGIN "insertar tornillo"
   AFFIX punta_tornillo TO barm RIGIDLY;
 
   { --- transfer, leaving the feeder along its z axis (seed) --- }
-  MOVE punta_tornillo TO FRAME(ROT(X,180*grad), POS(taladro_bloque))
+  MOVE punta_tornillo TO taladro_bloque
        VIA sobre_taladro
        WITH DEPARTURE = Z WRT alimentador
        WITH APPROACH = 2*Z*pulgadas
@@ -59,7 +60,7 @@ BEGIN "insertar tornillo"
        ON FORCE(Z) > 10*onzas DO ABORT("No hay agujero");
 
   { --- insert under force control, complying sideways (seed) --- }
-  MOVE punta_tornillo TO FRAME(ROT(X,180*grad), POS(taladro_bloque) - largo*Z)
+  MOVE punta_tornillo TO taladro_bloque - largo*Z
        WITH FORCE_FRAME = station IN WORLD
        WITH FORCE(Z) = -10*onzas WITH FORCE(X) = 0*onzas
        WITH FORCE(Y) = 0*onzas WITH DURATION = 3*segundos;

@@ -35,7 +35,7 @@ BEGIN "language tour"
   offset ← offset + delta*xhat;
   r ← ROT(zhat, 30*deg) * ROT(xhat, 180*deg);
   FOR i ← 1 STEP 1 UNTIL 3 DO
-    stations[i] ← FRAME(r, VECTOR(20 + 2*i, 10, 1)*inches);
+    stations[i] ← FRAME(r, VECTOR(20 + 2*i, 18, 1)*inches);
   rel ← stations[1] → stations[2];
   PRINT("distance between stations: ", |POS(rel)|, " angle: ", ANGLE(ORIENT(rel)),
         " hypot: ", hypot(3*inches, 4*inches));

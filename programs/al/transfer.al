@@ -2,8 +2,8 @@ BEGIN "transfer"
   { Via points with WHERE clauses, a global speed factor, and a labelled monitor that is
     created disabled (DEFER) and switched on only for the final descent. }
   FRAME pick, place, over_pick, over_place;
-  pick  ← FRAME(ROT(xhat, 180*deg), VECTOR(15, 10, 1)*inches);
-  place ← FRAME(ROT(xhat, 180*deg) * ROT(zhat, 90*deg), VECTOR(30, 5, 1)*inches);
+  pick  ← FRAME(ROT(xhat, 180*deg), VECTOR(15, 15, 1)*inches);
+  place ← FRAME(ROT(xhat, 180*deg) * ROT(zhat, 90*deg), VECTOR(30, 20, 1)*inches);
   over_pick  ← pick  + 4*zhat*inches;
   over_place ← place + 4*zhat*inches;
 

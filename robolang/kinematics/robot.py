@@ -399,13 +399,13 @@ def _robot_from_data(data: dict[str, Any], path: Path, joint_lines: list[int]) -
         joints=tuple(joints),
         postures=postures,
         ik_solver=str(data.get("ik", "numeric")),
-        base_matrix=_matrix4(_placement(data.get("base"), length, angle, where_file, "base")),
-        tool_matrix=_matrix4(_placement(data.get("tool"), length, angle, where_file, "tool")),
+        base_matrix=_matrix4(placement(data.get("base"), length, angle, where_file, "base")),
+        tool_matrix=_matrix4(placement(data.get("tool"), length, angle, where_file, "tool")),
         source=str(path),
     )
 
 
-def _placement(
+def placement(
     spec: object, length: units.Unit, angle: units.Unit, where: str, what: str
 ) -> FloatArray:
     """Read ``{xyz = [...], rotations = [["y", 90], ...]}``.

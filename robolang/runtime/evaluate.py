@@ -15,12 +15,12 @@ from typing import Any
 import numpy as np
 
 from robolang.ir import nodes as ir
-from robolang.spatial import rigid_inverse, rot_axis, rot_x, rot_y, rot_z
+from robolang.spatial import axis_angle, rigid_inverse, rot_axis, rot_x, rot_y, rot_z
 from robolang.spatial.homogeneous import homogeneous
 
 Value = Any
 
-_GLOBALS: Mapping[str, Callable[[], Value]] = {
+GLOBALS: Mapping[str, Callable[[], Value]] = {
     "nilrot": lambda: np.eye(3),
     "niltrans": lambda: np.eye(4),
     "station": lambda: np.eye(4),
@@ -102,6 +102,33 @@ def _equal(a: Value, b: Value) -> bool:
     return bool(a == b)
 
 
+def _unit_vector(v: Value) -> Value:
+    norm = float(np.linalg.norm(v))
+    if norm < 1e-12:
+        raise EvaluationError("UNIT of a zero vector")
+    return v / norm
+
+
+def _power(a: Value, b: Value) -> Value:
+    try:
+        result = a**b
+    except (OverflowError, ZeroDivisionError) as exc:
+        raise EvaluationError(f"{a:g}^{b:g}: {exc}") from None
+    if isinstance(result, complex):
+        raise EvaluationError(f"{a:g}^{b:g} is not a real number")
+    return result
+
+
+def _checked(name: str, fn: Callable[[float], float]) -> Callable[[float], float]:
+    def apply(x: float) -> float:
+        try:
+            return fn(x)
+        except (ValueError, OverflowError):
+            raise EvaluationError(f"{name}({x:g}) is not defined") from None
+
+    return apply
+
+
 def _truth(flag: bool) -> float:
     return 1.0 if flag else 0.0
 
@@ -115,7 +142,7 @@ def _item(value: Value, *indices: Value) -> Value:
     return value
 
 
-_FUNCTIONS: Mapping[str, Callable[..., Value]] = {
+FUNCTIONS: Mapping[str, Callable[..., Value]] = {
     "vector": lambda x, y, z: np.array([x, y, z], dtype=float),
     "rot": lambda axis, angle: rot_axis(axis, angle),
     "frame": lambda r, p: homogeneous(r, p),
@@ -166,12 +193,20 @@ _FUNCTIONS: Mapping[str, Callable[..., Value]] = {
     "sin": math.sin,
     "cos": math.cos,
     "tan": math.tan,
-    "asin": math.asin,
-    "acos": math.acos,
+    "asin": _checked("ASIN", math.asin),
+    "acos": _checked("ACOS", math.acos),
     "atan2": math.atan2,
-    "sqrt": math.sqrt,
-    "exp": math.exp,
-    "log": math.log,
+    "sqrt": _checked("SQRT", math.sqrt),
+    "exp": _checked("EXP", math.exp),
+    "log": _checked("LOG", math.log),
+    "pow": _power,
+    "int": lambda x: float(math.trunc(x)),
+    "unit": _unit_vector,
+    "rot_axis": lambda r: axis_angle(r)[0],
+    "rot_angle": lambda r: axis_angle(r)[1],
+    "xcomp": lambda v: float(v[0]),
+    "ycomp": lambda v: float(v[1]),
+    "zcomp": lambda v: float(v[2]),
     "aml.eulerrot": _euler_rot,
     "aml.vector": _aml_vector,
     "aml.dot": _aml_dot,
@@ -188,7 +223,7 @@ _FUNCTIONS: Mapping[str, Callable[..., Value]] = {
     "aml.le": lambda a, b: _truth(a <= b),
     "aml.ge": lambda a, b: _truth(a >= b),
     # AML's numeric routines work in degrees
-    "aml.sqrt": math.sqrt,
+    "aml.sqrt": _checked("SQRT", math.sqrt),
     "aml.abs": abs,
     "aml.sin": lambda a: math.sin(math.radians(a)),
     "aml.cos": lambda a: math.cos(math.radians(a)),
@@ -204,7 +239,7 @@ def evaluate(expr: ir.Expr, env: Mapping[int, Value] | None = None) -> Value:
     if isinstance(expr, ir.Const):
         return expr.value
     if isinstance(expr, ir.Global):
-        make = _GLOBALS.get(expr.name)
+        make = GLOBALS.get(expr.name)
         if make is None:
             raise NeedsRobot(expr.name)
         return make()
@@ -217,7 +252,7 @@ def evaluate(expr: ir.Expr, env: Mapping[int, Value] | None = None) -> Value:
     if isinstance(expr, ir.Conditional):
         return evaluate(expr.then if evaluate(expr.condition, env) else expr.else_, env)
     if isinstance(expr, ir.Apply):
-        fn = _FUNCTIONS.get(expr.fn)
+        fn = FUNCTIONS.get(expr.fn)
         if fn is None:
             raise NeedsRobot(expr.fn)
         return fn(*(evaluate(a, env) for a in expr.args))

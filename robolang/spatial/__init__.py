@@ -31,6 +31,7 @@ from robolang.spatial.representations import (
 )
 from robolang.spatial.rotation import (
     Axes as Axes,
+    axis_angle as axis_angle,
     compose_rotations as compose_rotations,
     rot_axis as rot_axis,
     rot_x as rot_x,
@@ -38,6 +39,7 @@ from robolang.spatial.rotation import (
     rot_z as rot_z,
     rotate_about_fixed as rotate_about_fixed,
     rotate_about_moving as rotate_about_moving,
+    slerp as slerp,
 )
 from robolang.spatial.validate import (
     is_rigid_transform as is_rigid_transform,

@@ -73,6 +73,38 @@ def rot_axis(axis: Iterable[float], angle: float) -> FloatArray:
     )
 
 
+def axis_angle(r: FloatArray) -> tuple[FloatArray, float]:
+    """The unit axis and angle in [0, π] of a rotation (inverse of :func:`rot_axis`).
+
+    For the identity the axis is ``z`` (any axis is right). Near π the axis comes from the
+    symmetric part, where the skew part vanishes.
+    """
+    m = np.asarray(r, dtype=float)
+    cos_angle = max(-1.0, min(1.0, (float(np.trace(m)) - 1.0) / 2.0))
+    angle = math.acos(cos_angle)
+    skew = np.array([m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1]])
+    if angle < 1e-12:
+        return np.array([0.0, 0.0, 1.0]), 0.0
+    if math.pi - angle > 1e-6:
+        norm = float(np.linalg.norm(skew))
+        if norm < 1e-15:  # rounding: trace says "not quite identity", the skew part says identity
+            return np.array([0.0, 0.0, 1.0]), 0.0
+        return skew / norm, angle
+    # angle ≈ π: R = 2 k kᵀ − I, take the column of the largest diagonal entry
+    b = (m + np.eye(3)) / 2.0
+    i = int(np.argmax(np.diag(b)))
+    k = b[:, i] / math.sqrt(max(b[i, i], 1e-300))
+    if float(np.dot(k, skew)) < 0:  # keep the sign consistent with the (tiny) skew part
+        k = -k
+    return k / float(np.linalg.norm(k)), angle
+
+
+def slerp(r0: FloatArray, r1: FloatArray, s: float) -> FloatArray:
+    """The rotation a fraction ``s`` of the way from ``r0`` to ``r1`` along the shortest arc."""
+    axis, angle = axis_angle(np.asarray(r0).T @ np.asarray(r1))
+    return np.asarray(r0) @ rot_axis(axis, s * angle)
+
+
 def rotate_about_fixed(r: FloatArray, r_new: FloatArray) -> FloatArray:
     """Rotate the moving frame ``r`` about an axis of the reference frame: ``r_new · r``."""
     return r_new @ r

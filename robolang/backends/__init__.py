@@ -1,0 +1,1 @@
+"""Backends the executor drives: the Backend protocol, the kinematic (no physics) backend."""

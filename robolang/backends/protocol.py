@@ -1,0 +1,67 @@
+"""The small protocol between the executor and a simulated (or real) workcell. SI throughout."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Protocol
+
+from robolang.spatial.types import FloatArray
+
+
+class Backend(Protocol):
+    """Everything the executor may ask of a workcell.
+
+    Arms are named as in the cell (``barm``). The executor commands joint set-points and
+    gripper targets, calls :meth:`step` once per control tick, and reads the state back.
+    ``exact`` is True when the backend tracks commands exactly (no dynamics): the executor
+    may then skip ticks on which nothing is watched.
+    """
+
+    exact: bool
+
+    def joint_positions(self, arm: str) -> FloatArray:
+        """The arm's measured joint values, shape (n,)."""
+        ...
+
+    def command(self, arm: str, q: FloatArray) -> None:
+        """Joint set-point for the next step."""
+        ...
+
+    def command_gripper(self, arm: str, opening: float) -> None:
+        """Move the fingers towards ``opening`` (m); they stop on contact."""
+        ...
+
+    def gripper(self, arm: str) -> tuple[float, bool]:
+        """The finger opening (m) and whether the fingers are still moving."""
+        ...
+
+    def step(self, dt: float) -> None:
+        """Advance the world by ``dt`` seconds."""
+        ...
+
+    def wrench(self, arm: str) -> FloatArray:
+        """Wrist force/torque (6,): what the environment exerts on the hand, tared.
+
+        Station frame; the torque is about the tool point (N, N·m).
+        """
+        ...
+
+    def pinch(self, arm: str) -> tuple[float, float]:
+        """Left and right finger pinch forces (N)."""
+        ...
+
+    def attach(self, arm: str, name: str, relation: FloatArray) -> None:
+        """The program affixed frame ``name`` to the arm at ``relation`` (tool ← frame)."""
+        ...
+
+    def detach(self, name: str) -> None:
+        """The program unfixed frame ``name``."""
+        ...
+
+    def object_poses(self) -> Mapping[str, FloatArray]:
+        """Poses (station ← object, 4x4) of the cell's bodies."""
+        ...
+
+    def close(self) -> None:
+        """Release every resource (idempotent)."""
+        ...

@@ -1,0 +1,1 @@
+"""Motion planning: joint trajectories (ruckig) and straight-line Cartesian paths; no language."""

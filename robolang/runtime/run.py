@@ -1,0 +1,64 @@
+"""Check and run a program file: pick the cell and backend, execute, return the result."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import replace
+from pathlib import Path
+
+from robolang.backends.kinematic import KinematicBackend
+from robolang.diagnostics import Diagnostic
+from robolang.ir import nodes as ir
+from robolang.runtime.executor import Executor, RunEvent, RunOptions, RunResult
+from robolang.source import SourceFile
+from robolang.workcell.cell import Cell
+
+#: The cell each dialect runs in when none is given.
+DEFAULT_CELLS = {"al": "default", "aml": "rs1"}
+BACKENDS = ("kinematic",)
+
+
+def with_robot(cell: Cell, model: str) -> Cell:
+    """The cell with its first arm's robot model replaced (its base and tool kept)."""
+    from robolang.kinematics.robot import robot
+
+    name, spec = next(iter(cell.arms.items()))
+    placed = robot(model).with_base(spec.robot.base).with_tool(spec.robot.tool)
+    start = spec.start if spec.start in placed.postures else "zero"
+    park = spec.park if spec.park in placed.postures else "zero"
+    arms = dict(cell.arms)
+    arms[name] = replace(spec, robot=placed, start=start, park=park)
+    return replace(cell, arms=arms)
+
+
+def execute(
+    program: ir.Program,
+    cell: Cell,
+    backend: str = "kinematic",
+    options: RunOptions | None = None,
+    on_event: Callable[[RunEvent], None] | None = None,
+    sources: dict[str, SourceFile] | None = None,
+) -> RunResult:
+    """Run a checked program in ``cell`` on the named backend; the backend is always closed."""
+    if backend != "kinematic":
+        raise ValueError(f"unknown backend {backend!r} (available: {', '.join(BACKENDS)})")
+    world = KinematicBackend(cell)
+    try:
+        return Executor(program, world, cell, options, on_event, dict(sources or {})).run()
+    finally:
+        world.close()
+
+
+def check_for_run(
+    path: Path, dialect: str, robot: str | None
+) -> tuple[ir.Program | None, tuple[Diagnostic, ...], dict[str, SourceFile]]:
+    """Check a file as ``run`` does (AML against ``robot``)."""
+    if dialect == "aml":
+        from robolang import aml
+
+        checked = aml.check_file(path, robot=robot or aml.DEFAULT_ROBOT)
+        return checked.program, checked.diagnostics, checked.sources
+    from robolang.al import check_file
+
+    al_checked = check_file(path)
+    return al_checked.program, al_checked.diagnostics, al_checked.sources

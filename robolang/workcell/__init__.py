@@ -1,0 +1,1 @@
+"""Workcells: the arms of a station, where they stand, their tools and hands, and contact surfaces."""

@@ -1,0 +1,217 @@
+"""Workcell files (TOML): arms placed in the station frame, their tools and hands, scripted surfaces.
+
+A cell names the arms a program can move (AL's ``barm``/``yarm`` with their hands
+``bhand``/``yhand``) and places each robot model of the DH library in the station frame. The
+kinematic backend also reads ``[[surface]]`` tables: horizontal planes with a stiffness that
+produce the scripted force a force monitor can feel without a physics engine. Numbers are
+written in the file's ``length_unit`` / ``angle_unit``; field names carry other units
+(``stiffness_N_per_mm``). The PyBullet workcell extends this format with bodies.
+"""
+
+from __future__ import annotations
+
+import re
+import tomllib
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from robolang import units
+from robolang.kinematics.robot import Robot, RobotModelError, placement, robot
+from robolang.resources import cells_dir
+from robolang.spatial.types import FloatArray
+
+
+class CellError(ValueError):
+    """A workcell file (or name) is wrong; ``str()`` is a one-line message with file:line."""
+
+
+@dataclass(frozen=True)
+class ArmSpec:
+    """One arm of the cell: its AL names, its placed robot, its hand and its start posture."""
+
+    name: str  # "barm"
+    hand: str  # "bhand"
+    robot: Robot  # with base (station ← frame 0) and tool (flange ← tool)
+    start: str  # posture name the arm starts in
+    park: str  # posture name of bpark / ypark
+    hand_range: tuple[float, float]  # finger opening, m
+    finger_speed: float  # m/s
+
+
+@dataclass(frozen=True, slots=True)
+class Surface:
+    """A horizontal plane ``z = height`` that pushes up on what goes below it (kinematic backend).
+
+    ``region`` (xmin, xmax, ymin, ymax) limits it; ``holes`` are discs (x, y, radius) where it is
+    absent. Metres and N/m.
+    """
+
+    name: str
+    height: float
+    stiffness: float
+    region: tuple[float, float, float, float] | None = None
+    holes: tuple[tuple[float, float, float], ...] = ()
+
+    def contains(self, x: float, y: float) -> bool:
+        """True when (x, y) lies on the surface (inside its region, outside its holes)."""
+        if self.region is not None:
+            x0, x1, y0, y1 = self.region
+            if not (x0 <= x <= x1 and y0 <= y <= y1):
+                return False
+        return all((x - hx) ** 2 + (y - hy) ** 2 > r * r for hx, hy, r in self.holes)
+
+
+@dataclass(frozen=True)
+class Cell:
+    """A workcell: arms by name, surfaces, and where it was read from."""
+
+    name: str
+    title: str
+    arms: Mapping[str, ArmSpec]
+    surfaces: tuple[Surface, ...]
+    source: str
+
+    def arm_of_hand(self, hand: str) -> ArmSpec | None:
+        """The arm whose hand is called ``hand``."""
+        return next((a for a in self.arms.values() if a.hand == hand), None)
+
+
+def available_cells() -> list[str]:
+    """Names of the shipped cells."""
+    return sorted(p.stem for p in cells_dir().glob("*.toml"))
+
+
+def load_cell(name: str) -> Cell:
+    """A shipped cell by name, or a cell file path ending in ``.toml``."""
+    if name.endswith(".toml"):
+        return load_cell_file(Path(name))
+    known = available_cells()
+    if name.lower() not in known:
+        raise CellError(f"unknown cell {name!r} (known: {', '.join(known)}; or give a .toml file)")
+    return load_cell_file(cells_dir() / f"{name.lower()}.toml")
+
+
+def _lines(text: str, header: str) -> list[int]:
+    pattern = re.compile(rf"^[ \t]*\[\[[ \t]*{re.escape(header)}[ \t]*\]\]", re.MULTILINE)
+    return [text.count("\n", 0, m.start()) + 1 for m in pattern.finditer(text)]
+
+
+def _number(value: object, where: str, what: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise CellError(f"{where}: {what} must be a number, got {value!r}")
+    return float(value)
+
+
+def load_cell_file(path: Path) -> Cell:
+    """Read and validate a cell file; every error names the file and line."""
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise CellError(f"{path}: no such cell file") from None
+    except OSError as exc:
+        raise CellError(f"{path}: cannot read the cell file: {exc.strerror}") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        line = getattr(exc, "lineno", None)
+        where = f"{path}:{line}" if line else str(path)
+        raise CellError(f"{where}: invalid TOML: {getattr(exc, 'msg', exc)}") from None
+    return _cell(data, path, _lines(text, "arm"), _lines(text, "surface"))
+
+
+def _cell(data: dict[str, Any], path: Path, arm_lines: list[int], surface_lines: list[int]) -> Cell:
+    file = str(path)
+    try:
+        length = units.unit(str(data.get("length_unit", "m")))
+        angle = units.unit(str(data.get("angle_unit", "rad")))
+    except ValueError as exc:
+        raise CellError(f"{file}: {exc}") from None
+    if length.dim != units.LENGTH or angle.dim != units.ANGLE:
+        raise CellError(f"{file}: length_unit/angle_unit have the wrong dimension")
+    arms: dict[str, ArmSpec] = {}
+    arm_tables = data.get("arm", [])
+    if not isinstance(arm_tables, list) or not arm_tables:
+        raise CellError(f"{file}: a cell needs at least one [[arm]] table")
+    for i, a in enumerate(arm_tables):
+        where = f"{file}:{arm_lines[i]}" if i < len(arm_lines) else file
+        arm = _arm(a, where, length, angle)
+        if arm.name in arms:
+            raise CellError(f"{where}: a second arm called {arm.name!r}")
+        arms[arm.name] = arm
+    surfaces = []
+    for i, s in enumerate(data.get("surface", [])):
+        where = f"{file}:{surface_lines[i]}" if i < len(surface_lines) else file
+        surfaces.append(_surface(s, where, length))
+    return Cell(
+        str(data.get("name", path.stem)), str(data.get("title", path.stem)), arms, tuple(surfaces), file
+    )
+
+
+def _arm(a: dict[str, Any], where: str, length: units.Unit, angle: units.Unit) -> ArmSpec:
+    for key in ("name", "robot"):
+        if key not in a:
+            raise CellError(f"{where}: [[arm]] needs {key!r}")
+    name = str(a["name"]).lower()
+    try:
+        model = robot(str(a["robot"]))
+        if "base" in a:  # the cell places the arm; otherwise the model's own base stays
+            model = model.with_base(placement(a["base"], length, angle, where, "base"))
+        if "tool" in a:
+            model = model.with_tool(model.tool @ placement(a["tool"], length, angle, where, "tool"))
+    except RobotModelError as exc:
+        raise CellError(f"{where}: {exc}") from None
+    for key in ("start", "park"):
+        posture = str(a.get(key, "park"))
+        if posture not in model.postures:
+            raise CellError(
+                f"{where}: {model.name} has no posture {posture!r} "
+                f"(known: {', '.join(sorted(model.postures))})"
+            )
+    rng = a.get("hand_opening", [0, 4 * units.INCH / length.scale])
+    if not isinstance(rng, list) or len(rng) != 2:
+        raise CellError(f"{where}: hand_opening is [closed, open]")
+    lo, hi = (_number(v, where, "hand_opening") * length.scale for v in rng)
+    if not 0 <= lo < hi:
+        raise CellError(f"{where}: hand_opening must be [closed, open] with 0 ≤ closed < open")
+    speed = _number(a.get("finger_speed", 0.1 / length.scale), where, "finger_speed") * length.scale
+    if speed <= 0:
+        raise CellError(f"{where}: finger_speed must be positive")
+    hand = str(a.get("hand", name[0] + "hand" if name.endswith("arm") else name + "_hand")).lower()
+    return ArmSpec(
+        name, hand, model, str(a.get("start", "park")), str(a.get("park", "park")), (lo, hi), speed
+    )
+
+
+def _surface(s: dict[str, Any], where: str, length: units.Unit) -> Surface:
+    if "height" not in s or "stiffness_N_per_mm" not in s:
+        raise CellError(f"{where}: [[surface]] needs height and stiffness_N_per_mm")
+    k = _number(s["stiffness_N_per_mm"], where, "stiffness_N_per_mm") * 1000.0
+    if k <= 0:
+        raise CellError(f"{where}: stiffness_N_per_mm must be positive")
+    region = s.get("region")
+    reg: tuple[float, float, float, float] | None = None
+    if region is not None:
+        if not isinstance(region, list) or len(region) != 4:
+            raise CellError(f"{where}: region is [xmin, xmax, ymin, ymax]")
+        x0, x1, y0, y1 = (_number(v, where, "region") * length.scale for v in region)
+        reg = (x0, x1, y0, y1)
+    holes = []
+    for h in s.get("holes", []):
+        if not isinstance(h, list) or len(h) != 3:
+            raise CellError(f"{where}: each hole is [x, y, radius]")
+        hx, hy, hr = (_number(v, where, "hole") * length.scale for v in h)
+        holes.append((hx, hy, hr))
+    return Surface(
+        str(s.get("name", "surface")),
+        _number(s["height"], where, "height") * length.scale,
+        k,
+        reg,
+        tuple(holes),
+    )
+
+
+def station_point(t: FloatArray) -> tuple[float, float, float]:
+    """The origin of a 4x4 frame as a tuple."""
+    return float(t[0, 3]), float(t[1, 3]), float(t[2, 3])
