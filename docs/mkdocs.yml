@@ -14,6 +14,7 @@ nav:
   - AL language: al-language.md
   - AL diagnostics: al-diagnostics.md
   - AML language: aml-language.md
+  - Running programs: execution.md
   - Command line: cli.md
 markdown_extensions:
   - toc:

@@ -11,7 +11,10 @@ from typing import TYPE_CHECKING
 __version__ = "0.1.0"
 
 if TYPE_CHECKING:
+    from pathlib import Path
+
     from robolang.kinematics.robot import Robot
+    from robolang.runtime.executor import RunResult
 
 
 def robot(name: str) -> Robot:
@@ -31,4 +34,18 @@ def robots() -> list[str]:
     return available_robots()
 
 
-__all__ = ["__version__", "robot", "robots"]
+def run_file(path: str | Path, cell: str | None = None, **options: object) -> RunResult:
+    """Check and run an AL or AML program file on the kinematic backend; SI results.
+
+    ``cell`` is a workcell name or ``.toml`` file (default ``default`` for AL, ``rs1`` for
+    AML); ``options`` are :class:`robolang.runtime.executor.RunOptions` fields (``tick_hz``,
+    ``max_sim_time``, ``answers`` …). Raises :class:`robolang.runtime.run.ProgramErrors`
+    when the program does not check.
+    """
+    from robolang.runtime.executor import RunOptions
+    from robolang.runtime.run import run_file as _run_file
+
+    return _run_file(path, cell, "kinematic", RunOptions(**options))  # type: ignore[arg-type]
+
+
+__all__ = ["__version__", "robot", "robots", "run_file"]

@@ -36,3 +36,26 @@ def assert_matches_golden(text: str, golden: Path) -> None:
         golden.write_text(text, encoding="utf-8")
     assert golden.is_file(), f"no {golden.name}; run with ROBOLANG_UPDATE_GOLDEN=1 and review it"
     assert text == golden.read_text(encoding="utf-8")
+
+
+def run_program_text(
+    text: str,
+    dialect: str = "al",
+    cell: str | None = None,
+    name: str = "<test>",
+    **options: object,
+):  # type: ignore[no-untyped-def]
+    """Check ``text`` (it must be clean of errors) and run it on the kinematic backend."""
+    from robolang import aml
+    from robolang.al import check_text
+    from robolang.diagnostics import render_all
+    from robolang.runtime.executor import RunOptions
+    from robolang.runtime.run import DEFAULT_CELLS, execute
+    from robolang.workcell.cell import load_cell
+
+    checked = aml.check_text(text, name) if dialect == "aml" else check_text(text, name)
+    errors = [d for d in checked.diagnostics if d.is_error]
+    assert not errors and checked.program is not None, render_all(errors, checked.sources)
+    opts = RunOptions(**options)  # type: ignore[arg-type]
+    return execute(checked.program, load_cell(cell or DEFAULT_CELLS[dialect]), "kinematic", opts,
+                   sources=checked.sources)

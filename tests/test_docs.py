@@ -122,9 +122,14 @@ TOML = _blocks("toml")
 def test_toml_blocks_are_valid_robot_models(page: str, line: int, block: str,
                                             tmp_path: Path) -> None:
     import robolang
+    from robolang.workcell.cell import load_cell_file
 
     path = tmp_path / "model.toml"
     path.write_text(block, encoding="utf-8")
+    if page == "execution.md":  # the workcell format
+        cell = load_cell_file(path)
+        assert cell.arms
+        return
     arm = robolang.robot(str(path))
     assert arm.dof >= 1
 
@@ -157,7 +162,7 @@ def test_every_diagnostic_code_is_documented() -> None:
     for module in (REPO / "robolang").rglob("*.py"):
         used |= set(re.findall(r'"([EW]\d{3})"', module.read_text(encoding="utf-8")))
     documented: set[str] = set()
-    for name in ("al-diagnostics.md", "aml-language.md"):
+    for name in ("al-diagnostics.md", "aml-language.md", "execution.md"):
         page = (REPO / "docs" / "pages" / name).read_text(encoding="utf-8")
         documented |= set(re.findall(r"^\| `([EW]\d{3})` \|", page, re.MULTILINE))
     assert used - documented == set(), "codes without a row in al-diagnostics.md"

@@ -33,6 +33,7 @@ class KinematicBackend:
         self._attached: dict[str, tuple[str, FloatArray]] = {}
         self._wrench = {name: np.zeros(6) for name in cell.arms}
         self._q_next: dict[str, FloatArray] = {}
+        self._stale: set[str] = set()  # arms whose wrench must be recomputed (lazily)
         self.time = 0.0
 
     def joint_positions(self, arm: str) -> FloatArray:
@@ -62,9 +63,7 @@ class KinematicBackend:
             travel = spec.finger_speed * dt
             self._grip[arm] = goal if abs(goal - now) <= travel else now + travel * np.sign(goal - now)
         self.time += dt
-        if self.cell.surfaces:
-            for arm in self.cell.arms:
-                self._wrench[arm] = self._scripted_wrench(arm)
+        self._stale = set(self.cell.arms) if self.cell.surfaces else set()
 
     def _scripted_wrench(self, arm: str) -> FloatArray:
         tool = self.cell.arms[arm].robot.fk(self._q[arm])
@@ -82,7 +81,10 @@ class KinematicBackend:
         return np.concatenate([force, torque])
 
     def wrench(self, arm: str) -> FloatArray:
-        """The scripted wrench of the last step."""
+        """The scripted wrench after the last step (computed when first asked for)."""
+        if arm in self._stale:
+            self._wrench[arm] = self._scripted_wrench(arm)
+            self._stale.discard(arm)
         return self._wrench[arm].copy()
 
     def pinch(self, arm: str) -> tuple[float, float]:
@@ -92,10 +94,13 @@ class KinematicBackend:
     def attach(self, arm: str, name: str, relation: FloatArray) -> None:
         """Remember the affixed frame as a contact point of the payload."""
         self._attached[name] = (arm, np.array(relation, dtype=np.float64))
+        self._stale.add(arm)
 
     def detach(self, name: str) -> None:
         """Forget an affixed frame."""
-        self._attached.pop(name, None)
+        held = self._attached.pop(name, None)
+        if held is not None:
+            self._stale.add(held[0])
 
     def object_poses(self) -> Mapping[str, FloatArray]:
         """The kinematic cell has no bodies."""

@@ -356,6 +356,10 @@ class Executor:
         if self.backend.exact and not self.hands_moving and not self._watching():
             goal = min([m.end for m in self.motions] + timers)
             steps = max(1, math.ceil((goal - self.t) / self.dt - 1e-6))
+        limit = self.options.max_sim_time
+        if self.t + steps * self.dt > limit:  # do not jump far past the runaway limit
+            steps = max(1, math.floor((limit - self.t) / self.dt + 1e-9) + 1)
+        span = self._current_span()
         self.ticks += steps
         self.t = self.ticks * self.dt
         for m in self.motions:
@@ -374,14 +378,15 @@ class Executor:
             raise RuntimeFailure(
                 "E711",
                 f"the program ran for more than {self.options.max_sim_time:g} s of simulated time",
-                self._current_span(),
+                span,
                 hint="an endless loop? raise the limit with --max-sim-time",
             )
 
     def _current_span(self) -> Span:
+        """The statement the run is busy with: a moving arm's MOVE, else the last one started."""
         for m in self.motions:
             return m.span
-        return self.program.span
+        return self._last_span
 
     def _deadlock(self, waits: Sequence[_Wait | None]) -> None:
         names = sorted({w.name for w in waits if isinstance(w, _EventWait)})

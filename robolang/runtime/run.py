@@ -11,7 +11,7 @@ from robolang.diagnostics import Diagnostic
 from robolang.ir import nodes as ir
 from robolang.runtime.executor import Executor, RunEvent, RunOptions, RunResult
 from robolang.source import SourceFile
-from robolang.workcell.cell import Cell
+from robolang.workcell.cell import Cell, load_cell
 
 #: The cell each dialect runs in when none is given.
 DEFAULT_CELLS = {"al": "default", "aml": "rs1"}
@@ -47,6 +47,39 @@ def execute(
         return Executor(program, world, cell, options, on_event, dict(sources or {})).run()
     finally:
         world.close()
+
+
+class ProgramErrors(ValueError):
+    """The program has errors; ``diagnostics`` and ``sources`` say which (render them)."""
+
+    def __init__(self, diagnostics: tuple[Diagnostic, ...], sources: dict[str, SourceFile]) -> None:
+        errors = [d for d in diagnostics if d.is_error]
+        super().__init__(f"{len(errors)} error(s), first: {errors[0].span}: {errors[0].message}")
+        self.diagnostics = diagnostics
+        self.sources = sources
+
+
+def run_file(
+    path: str | Path,
+    cell: str | Cell | None = None,
+    backend: str = "kinematic",
+    options: RunOptions | None = None,
+    dialect: str | None = None,
+) -> RunResult:
+    """Check and run a program file (SI results); raises :class:`ProgramErrors` if it has errors.
+
+    ``cell`` is a shipped cell name, a cell file, or a :class:`Cell` (default: ``default``
+    for AL, ``rs1`` for AML).
+    """
+    p = Path(path)
+    lang = dialect or p.suffix.lower().lstrip(".")
+    if lang not in ("al", "aml"):
+        raise ValueError(f"{p}: cannot tell the language from the extension; pass dialect='al' or 'aml'")
+    program, diagnostics, sources = check_for_run(p, lang, None)
+    if program is None or any(d.is_error for d in diagnostics):
+        raise ProgramErrors(diagnostics, sources)
+    the_cell = cell if isinstance(cell, Cell) else load_cell(cell or DEFAULT_CELLS[lang])
+    return execute(program, the_cell, backend, options, None, sources)
 
 
 def check_for_run(
