@@ -415,8 +415,16 @@ def _cmd_run(args: argparse.Namespace) -> int:
         elif event.kind == "monitor" and args.trace:
             print(f"{event.t_s:9.3f} s  {event.file}:{event.line}  ** {event.text}", flush=True)
 
+    def read_line(_: str) -> str:
+        try:
+            return input()
+        except EOFError:
+            return ""
+
+    # PROMPT reads the operator's line when a terminal is attached and no --answer was given
+    interactive = sys.stdin.isatty() and not args.answer
     options = RunOptions(tick_hz=args.tick_hz, max_sim_time=args.max_sim_time, trace=args.trace,
-                         answers=tuple(args.answer or ()))
+                         answers=tuple(args.answer or ()), read_line=read_line if interactive else None)
     try:
         result: RunResult = execute(program, cell, args.backend, options, show, sources)
     except Exception:

@@ -61,7 +61,12 @@ def sample_count(start: FloatArray, end: FloatArray) -> int:
 def straight_line(robot: Robot, q_start: FloatArray, end: FloatArray) -> CartesianPath:
     """Joint samples that move the tool from ``fk(q_start)`` to ``end`` in a straight line.
 
-    Raises :class:`PathError` naming the first problem and where along the path it is.
+    Each sample takes the solution nearest the previous one. Passing *through* the wrist
+    singularity with the other joints still (θ5 changing sign, the FLIP indicator with it) is
+    smooth and allowed; what is refused is a sample out of reach or range, another
+    singularity, or a jump of any joint (a change of arm or elbow configuration, or spinning
+    the wrist near its singularity). Raises :class:`PathError` naming the first problem and
+    where along the path it is.
     """
     start = robot.fk(q_start)
     k = sample_count(start, end)
@@ -70,25 +75,26 @@ def straight_line(robot: Robot, q_start: FloatArray, end: FloatArray) -> Cartesi
     out = [q_prev]
     for i in range(1, k + 1):
         s = i / k
-        result = robot.ik(interpolate(start, end, s), config=config, near=q_prev)
+        result = robot.ik(interpolate(start, end, s), near=q_prev)
         where = f"{100 * s:.0f} % along the straight line"
-        if result.status is IKStatus.SINGULAR or result.status is IKStatus.DEGENERATE:
-            raise PathError(f"{where} the arm would pass a singularity: {result.message}", s)
-        if result.q is None or result.status is not IKStatus.OK:
-            other = robot.ik(interpolate(start, end, s), near=q_prev)
-            if other.status is IKStatus.OK and other.config is not None:
-                raise PathError(
-                    f"{where} the arm would have to change configuration from {config} to {other.config}", s
-                )
+        if result.q is None or result.status in (IKStatus.UNREACHABLE, IKStatus.JOINT_LIMIT,
+                                                  IKStatus.NOT_CONVERGED):
             raise PathError(f"{where}: {result.message}", s)
-        assert result.q is not None
+        wrist_only = result.status is IKStatus.SINGULAR and "wrist (" in result.message and \
+            "shoulder" not in result.message and "elbow" not in result.message
+        if result.status is not IKStatus.OK and not wrist_only:
+            raise PathError(f"{where} the arm would pass a singularity: {result.message}", s)
         step = float(np.max(np.abs(result.q - q_prev)))
         if step > MAX_JOINT_STEP:
+            now = result.config
+            if now is not None and (now.arm != config.arm or now.elbow != config.elbow):
+                raise PathError(
+                    f"{where} the arm would have to change configuration from {config} to {now}", s)
             raise PathError(
                 f"{where} a joint would jump {math.degrees(step):.0f}° between samples "
-                f"{1e3 * STEP_LENGTH:g} mm apart: the line passes too close to a singularity",
-                s,
-            )
+                f"{1e3 * STEP_LENGTH:g} mm apart: the line passes too close to a singularity", s)
         q_prev = result.q
+        if result.config is not None:
+            config = result.config
         out.append(q_prev)
     return CartesianPath(np.array(out), np.linspace(0.0, 1.0, k + 1))

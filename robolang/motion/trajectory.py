@@ -19,6 +19,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any, Protocol
 
 import numpy as np
 import ruckig
@@ -27,10 +28,19 @@ from robolang.spatial.types import FloatArray
 
 #: A requested duration must be met this closely (seconds).
 DURATION_TOLERANCE = 1e-6
+#: Rounds of refining the pass-through velocities (see :func:`plan`).
+REFINE_ROUNDS = 12
 
 
 class TrajectoryError(ValueError):
-    """No trajectory satisfies the request; ``str()`` says why in the user's terms."""
+    """No trajectory satisfies the request; ``str()`` says why in the user's terms.
+
+    ``segment`` is the index of the segment at fault (None when it is the whole motion).
+    """
+
+    def __init__(self, message: str, segment: int | None = None) -> None:
+        super().__init__(message)
+        self.segment = segment
 
 
 @dataclass(frozen=True, slots=True)
@@ -49,11 +59,122 @@ class Limits:
         return len(self.velocity)
 
 
+class Segment(Protocol):
+    """A piece of a trajectory: ``ruckig.Trajectory`` or :class:`PathProfile`."""
+
+    @property
+    def duration(self) -> float:
+        """Length in seconds."""
+        ...
+
+    def at_time(self, t: float) -> Any:
+        """(positions, velocities, accelerations) at time t of the piece."""
+        ...
+
+
+class PathProfile:
+    """A rest-to-rest motion along densely sampled joint positions (a Cartesian straight line).
+
+    The path parameter s runs over the samples (one unit per interval; the joints are
+    interpolated linearly between samples, which lie a few millimetres apart); s(t) is one
+    jerk-limited ruckig profile whose limits keep every joint within its own: speed
+    ``min_j v_j / |q_j'|``, and acceleration and jerk with half the joints' limits left for the
+    path's curvature. Duck-types ``ruckig.Trajectory`` (``duration``, ``at_time``).
+    """
+
+    def __init__(self, samples: FloatArray, limits: Limits, minimum_duration: float | None) -> None:
+        self.samples = np.asarray(samples, dtype=np.float64)
+        self.deltas = np.diff(self.samples, axis=0)
+        n = len(self.deltas)
+        d = np.abs(self.deltas)
+        curvature = np.zeros_like(d)
+        if n > 1:
+            curvature[1:] = np.abs(np.diff(self.deltas, axis=0))
+
+        def bound(limit: FloatArray, per: FloatArray) -> float:
+            moving = per > 1e-15
+            ratios = (np.broadcast_to(limit, per.shape)[moving] / per[moving])
+            return float(np.min(ratios)) if ratios.size else math.inf
+
+        v = bound(limits.velocity, d)
+        bend = bound(0.5 * limits.acceleration, curvature)
+        v = min(v, math.sqrt(bend)) if math.isfinite(bend) else v
+        a = bound(0.5 * limits.acceleration, d)
+        j = bound(0.5 * limits.jerk, d)
+        if not all(math.isfinite(x) and x > 0 for x in (v, a, j)):  # no joint moves
+            v, a, j = 1.0, 1.0, 1.0
+        inp = ruckig.InputParameter(1)
+        inp.current_position = [0.0]
+        inp.target_position = [float(n)]
+        inp.max_velocity = [v]
+        inp.max_acceleration = [a]
+        inp.max_jerk = [j]
+        if minimum_duration is not None and minimum_duration > 0:
+            inp.minimum_duration = float(minimum_duration)
+        self._profile = ruckig.Trajectory(1)
+        try:
+            result = ruckig.Ruckig(1).calculate(inp, self._profile)
+        except RuntimeError as exc:
+            raise TrajectoryError(f"the trajectory generator rejected the path: {exc}") from None
+        if result not in (ruckig.Result.Working, ruckig.Result.Finished):
+            raise TrajectoryError(f"the trajectory generator failed on the path ({result.name})")
+        self.duration = float(self._profile.duration)
+
+    def at_time(self, t: float) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """Joint positions, velocities, accelerations at time t of the profile."""
+        (s,), (sd,), (sdd,) = self._profile.at_time(min(max(t, 0.0), self.duration))
+        n = len(self.deltas)
+        i = min(max(int(s), 0), n - 1)
+        frac = s - i
+        q = self.samples[i] + frac * self.deltas[i]
+        return q, self.deltas[i] * sd, self.deltas[i] * sdd
+
+
+def plan_path(
+    samples: FloatArray, limits: Limits, duration: float | None = None, relation: str = "exactly"
+) -> Trajectory:
+    """A trajectory along densely sampled joint positions, rest to rest (see :class:`PathProfile`)."""
+    pts = np.asarray(samples, dtype=np.float64)
+    if len(pts) < 2 or float(np.max(np.abs(np.diff(pts, axis=0)))) < 1e-12:
+        still = stationary(pts[0])
+        if duration is not None and duration > 0 and relation != "at_most":
+            return plan(pts[:1], limits, duration, "exactly")
+        return still
+    fastest = PathProfile(pts, limits, None)
+    profile = fastest
+    if duration is not None and relation == "at_most":
+        if fastest.duration > duration + DURATION_TOLERANCE:
+            raise TrajectoryError(
+                f"the fastest motion within the joint limits takes {fastest.duration:.3f} s, "
+                f"longer than DURATION ≤ {duration:.3f} s")
+    elif duration is not None and fastest.duration > duration + DURATION_TOLERANCE:
+        if relation == "exactly":
+            raise TrajectoryError(
+                f"DURATION = {duration:.3f} s is too short: the fastest motion within the joint "
+                f"limits takes {fastest.duration:.3f} s")
+    elif duration is not None:
+        profile = PathProfile(pts, limits, duration)
+    return Trajectory((profile,), (0.0,), profile.duration, pts[0].copy(), pts[-1].copy())
+
+
+def concatenate(pieces: Sequence[Trajectory]) -> Trajectory:
+    """One trajectory that runs ``pieces`` one after the other (each starts where the last ends)."""
+    segments: list[Segment] = []
+    starts: list[float] = []
+    t = 0.0
+    for piece in pieces:
+        for seg, s0 in zip(piece.segments, piece.starts, strict=True):
+            segments.append(seg)
+            starts.append(t + s0)
+        t += piece.duration
+    return Trajectory(tuple(segments), tuple(starts), t, pieces[0].start.copy(), pieces[-1].end.copy())
+
+
 @dataclass(frozen=True, slots=True)
 class Trajectory:
     """A chain of ruckig segments; ``sample(t)`` gives positions, velocities, accelerations."""
 
-    segments: tuple[ruckig.Trajectory, ...]
+    segments: tuple[Segment, ...]
     starts: tuple[float, ...]
     duration: float
     start: FloatArray
@@ -210,6 +331,16 @@ def plan(
         vias = zero
     else:
         vias = _via_velocities(pts, [s.duration for s in rest.segments], limits)
+        # refine: the pass-through speeds make the segments shorter, so the mean speeds (and
+        # with them the pass-through speeds) rise; a few rounds converge (densely sampled
+        # straight lines need them, a handful of via points hardly change)
+        best = _chain(pts, vias, limits, fixed)
+        for _ in range(REFINE_ROUNDS if len(pts) > 2 else 0):
+            better_vias = _via_velocities(pts, [s.duration for s in best.segments], limits)
+            better = _chain(pts, better_vias, limits, fixed)
+            if better.duration >= best.duration * (1 - 1e-3):
+                break
+            vias, best = better_vias, better
         for i, v in (via_velocities or {}).items():
             if not 0 < i < len(pts) - 1:
                 raise ValueError("a fixed velocity belongs to an inner waypoint")
@@ -246,8 +377,9 @@ def _check_fixed(traj: Trajectory, fixed: Sequence[float | None]) -> None:
     for i, (seg, want) in enumerate(zip(traj.segments, fixed, strict=True)):
         if want is not None and seg.duration > want + DURATION_TOLERANCE:
             raise TrajectoryError(
-                f"segment {i + 1} cannot take {want:.3f} s: the fastest motion within the joint "
-                f"limits takes {seg.duration:.3f} s"
+                f"cannot take {want:.3f} s: the fastest motion within the joint limits takes "
+                f"{seg.duration:.3f} s",
+                segment=i,
             )
 
 

@@ -1196,9 +1196,7 @@ class Executor:
         if mv.profile is not None:
             limits = yield from self._profile_limits(mv, robot, limits, menv)
         config = ArmConfig.parse(",".join(mv.config)) if mv.config else None
-        waypoints: list[FloatArray] = [q0]
-        seg_durations: list[float | None] = []
-        via_vel: dict[int, FloatArray] = {}
+        pieces: list[_Piece] = [_Piece("joint", [q0])]
         k = 1.0
         if mv.speed_factor is not None:
             k = float((yield from self._evg(mv.speed_factor, menv)))
@@ -1228,8 +1226,7 @@ class Executor:
                     f"{_fmt(jt, p.lower, False)}…{_fmt(jt, p.upper)}",
                     mv.target.span if mv.target.span != NO_SPAN else span,
                 )
-            waypoints.append(goal)
-            seg_durations.append(None)
+            pieces[-1].add(goal, None)
         else:
             dest = yield from self._evg(mv.target.pose, menv)
             dest = np.asarray(dest, dtype=float)
@@ -1259,13 +1256,11 @@ class Executor:
             q_prev = q0
             for n, (pose, straight, pspan, d, vel) in enumerate(points):
                 last = n == len(points) - 1
-                if last and parked:
-                    q = robot.posture(state.spec.park)
-                    waypoints.append(q)
-                    seg_durations.append(d)
-                    q_prev = q
-                    continue
                 where = pspan if pspan != NO_SPAN else span
+                if last and parked:
+                    q_prev = robot.posture(state.spec.park)
+                    _joint_piece(pieces).add(q_prev, None)
+                    continue
                 if straight:
                     if d is not None:
                         raise RuntimeFailure(
@@ -1275,52 +1270,39 @@ class Executor:
                         path = straight_line(robot, q_prev, pose)
                     except PathError as exc:
                         raise RuntimeFailure("E704", str(exc), where) from None
-                    for q in path.joints[1:]:
-                        waypoints.append(q)
-                        seg_durations.append(None)
+                    pieces.append(_Piece("path", list(path.joints)))
                     q_prev = path.joints[-1]
                 else:
                     q_prev = self._solve(robot, pose, config, q_prev, where)
-                    waypoints.append(q_prev)
-                    seg_durations.append(d)
-                if vel is not None and not last:
-                    v = yield from self._evg(vel, menv)
-                    via_vel[len(waypoints) - 1] = self._joint_velocity(
-                        robot, pose, q_prev, np.asarray(v, float), where
-                    )
+                    piece = _joint_piece(pieces)
+                    piece.add(q_prev, d, where)
+                    if vel is not None and not last:
+                        v = yield from self._evg(vel, menv)
+                        piece.velocities[len(piece.points) - 1] = self._joint_velocity(
+                            robot, pose, q_prev, np.asarray(v, float), where
+                        )
         duration = None
         relation = "exactly"
         if mv.duration is not None:
             duration = float((yield from self._evg(mv.duration.value, menv))) * k
             relation = mv.duration.relation
-        has_fixed = any(d is not None for d in seg_durations)
+        elif abs(k - 1.0) > 1e-12:
+            duration = -k  # marks "k × the fastest" for _plan_pieces
         try:
-            traj = traj_mod.plan(
-                np.array(waypoints),
-                limits,
-                duration,
-                relation,
-                seg_durations if has_fixed else None,
-                via_velocities=via_vel or None,
-            )
-            if duration is None and abs(k - 1.0) > 1e-12:
-                traj = traj_mod.plan(
-                    np.array(waypoints),
-                    limits,
-                    traj.duration * k,
-                    "exactly",
-                    seg_durations if has_fixed else None,
-                    via_velocities=via_vel or None,
-                )
+            traj = _plan_pieces([pc for pc in pieces if len(pc.points) > 1] or pieces[:1], limits,
+                                duration, relation)
         except TrajectoryError as exc:
-            where = mv.duration.span if mv.duration is not None else span
-            if duration is None and abs(k - 1.0) > 1e-12:
+            fixed = getattr(exc, "via_span", None)
+            if fixed is not None:
+                raise RuntimeFailure("E703", f"the segment to this via point {exc}", fixed) from None
+            if duration is not None and duration < 0:
                 msg = (
                     f"SPEED_FACTOR = {k:g} asks for a motion faster than the joint limits allow"
                     if k < 1
                     else str(exc)
                 )
                 raise RuntimeFailure("E703", msg, mv.speed_factor.span if mv.speed_factor else span) from None
+            where = mv.duration.span if mv.duration is not None else span
             raise RuntimeFailure("E703", str(exc), where) from None
         motion = _Motion(arm_name, traj, self.t, span, [], [], limits=limits)
         menv.motion = motion
@@ -1396,6 +1378,11 @@ class Executor:
         except ValueError as exc:
             raise RuntimeFailure("E701", str(exc), span) from None
         if result.status is IKStatus.OK and result.q is not None:
+            return result.q
+        if (result.status is IKStatus.SINGULAR and result.q is not None
+                and _only_wrist_singular(result.message) and not robot.limit_violations(result.q)):
+            # joints 4 and 6 aligned: a joint move can go there (θ4 stays where it is, θ6
+            # takes the rest); only Cartesian motion *through* it is refused (E704)
             return result.q
         if result.status in (IKStatus.SINGULAR, IKStatus.DEGENERATE) and result.q is not None:
             raise RuntimeFailure(
@@ -1506,6 +1493,89 @@ class _MonitorEnv(_Env):
         super().__init__(env.stores, env.depth)
         self.here, self.arm, self.motion = env.here, env.arm, env.motion
         self._monitor_origin = origin
+
+
+@dataclass
+class _Piece:
+    """Part of a MOVE: joint-interpolated points (via points do not stop the arm) or a path."""
+
+    kind: str  # "joint" | "path"
+    points: list[FloatArray]
+    durations: list[float | None] = field(default_factory=list)  # per segment (WHERE DURATION)
+    spans: dict[int, Span] = field(default_factory=dict)  # segment → via point, for messages
+    velocities: dict[int, FloatArray] = field(default_factory=dict)  # point → WHERE VELOCITY
+
+    def add(self, q: FloatArray, duration: float | None, span: Span | None = None) -> None:
+        self.points.append(q)
+        self.durations.append(duration)
+        if duration is not None and span is not None:
+            self.spans[len(self.durations) - 1] = span
+
+    def fixed(self) -> float:
+        return sum(d for d in self.durations if d is not None)
+
+    def plan(self, limits: Limits, duration: float | None) -> Trajectory:
+        pts = np.array(self.points)
+        if self.kind == "path":
+            return traj_mod.plan_path(pts, limits, duration, "exactly")
+        fixed = self.durations if any(d is not None for d in self.durations) else None
+        try:
+            return traj_mod.plan(pts, limits, duration, "exactly", fixed,
+                                 via_velocities=self.velocities or None)
+        except TrajectoryError as exc:
+            if exc.segment is not None and exc.segment in self.spans:
+                exc.via_span = self.spans[exc.segment]  # type: ignore[attr-defined]
+            raise
+
+
+def _joint_piece(pieces: list[_Piece]) -> _Piece:
+    """The joint piece to add a point to (a new one after a straight path)."""
+    if pieces[-1].kind != "joint":
+        pieces.append(_Piece("joint", [pieces[-1].points[-1]]))
+    return pieces[-1]
+
+
+def _plan_pieces(pieces: list[_Piece], limits: Limits, duration: float | None,
+                 relation: str) -> Trajectory:
+    """Plan every piece and join them; a total duration stretches the free time of all of them.
+
+    ``duration < 0`` means SPEED_FACTOR × the fastest motion (−duration is the factor).
+    """
+    fastest = [pc.plan(limits, None) for pc in pieces]
+    total = sum(t.duration for t in fastest)
+    if duration is not None and duration < 0:
+        duration, relation = -duration * total, "exactly"
+    if duration is None:
+        return traj_mod.concatenate(fastest)
+    if relation == "at_most":
+        if total > duration + traj_mod.DURATION_TOLERANCE:
+            raise TrajectoryError(
+                f"the fastest motion within the joint limits takes {total:.3f} s, longer than "
+                f"DURATION ≤ {duration:.3f} s")
+        return traj_mod.concatenate(fastest)
+    if total >= duration - traj_mod.DURATION_TOLERANCE:
+        if relation == "exactly" and total > duration + traj_mod.DURATION_TOLERANCE:
+            raise TrajectoryError(
+                f"DURATION = {duration:.3f} s is too short: the fastest motion within the joint "
+                f"limits takes {total:.3f} s")
+        return traj_mod.concatenate(fastest)
+    fixed = sum(pc.fixed() for pc in pieces)
+    free = total - fixed
+    if total <= traj_mod.DURATION_TOLERANCE:  # already there: hold still for the duration
+        return traj_mod.plan(np.array([pieces[0].points[0]]), limits, duration, "exactly")
+    if free <= traj_mod.DURATION_TOLERANCE:
+        raise TrajectoryError(
+            f"every segment has its own DURATION (total {fixed:.3f} s); the motion cannot also "
+            f"take {duration:.3f} s")
+    factor = (duration - fixed) / free
+    planned = [pc.plan(limits, pc.fixed() + (t.duration - pc.fixed()) * factor)
+               for pc, t in zip(pieces, fastest, strict=True)]
+    return traj_mod.concatenate(planned)
+
+
+def _only_wrist_singular(message: str) -> bool:
+    """True for the IK message of a wrist-only singularity (θ5 = 0, nothing else singular)."""
+    return "wrist (" in message and "shoulder" not in message and "elbow" not in message
 
 
 def _fmt(joint: Any, value: float, unit: bool = True) -> str:

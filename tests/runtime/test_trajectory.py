@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
@@ -75,7 +77,7 @@ def test_a_too_short_duration_is_refused_with_the_feasible_one() -> None:
     q0 = PUMA.posture("ready")
     q1 = q0 + np.array([1.0, 0.0, 0.0, 0.0, 0.0, 0.0])
     fastest = plan(np.array([q0, q1]), LIMITS)
-    with pytest.raises(TrajectoryError, match=rf"takes {fastest.duration:.3f} s"):
+    with pytest.raises(TrajectoryError, match=re.escape(f"takes {fastest.duration:.3f} s")):
         plan(np.array([q0, q1]), LIMITS, fastest.duration / 2, "exactly")
     with pytest.raises(TrajectoryError, match="longer than DURATION"):
         plan(np.array([q0, q1]), LIMITS, fastest.duration / 2, "at_most")
@@ -91,8 +93,9 @@ def test_segment_durations_are_honoured() -> None:
     q2 = q0 + 0.6
     traj = plan(np.array([q0, q1, q2]), LIMITS, segment_durations=[2.0, None])
     assert traj.waypoint_times[0] == pytest.approx(2.0, abs=1e-6)
-    with pytest.raises(TrajectoryError, match="segment 1 cannot take"):
+    with pytest.raises(TrajectoryError, match=r"cannot take 0\.010 s") as err:
         plan(np.array([q0, q1, q2]), LIMITS, segment_durations=[0.01, None])
+    assert err.value.segment == 0
 
 
 def test_a_fixed_via_velocity_is_used_and_checked() -> None:
