@@ -366,14 +366,15 @@ class Executor:
             self.backend.command(m.arm, self._setpoint(m))
         self.backend.step(steps * self.dt)
         self._wrench.clear()
+        # monitors first: one that trips on a motion's last tick still stops it there
+        self._check_guards()
+        self._check_monitors()
         for m in list(self.motions):
             if self.t >= m.end - 1e-9:
                 self._finish(m)
         for arm in list(self.hands_moving):
             if not self.backend.gripper(arm)[1]:
                 del self.hands_moving[arm]
-        self._check_guards()
-        self._check_monitors()
         if self.t > self.options.max_sim_time:
             raise RuntimeFailure(
                 "E711",
@@ -1208,7 +1209,8 @@ class Executor:
                 f"SPEED_FACTOR must be positive, not {k:g}",
                 mv.speed_factor.span if mv.speed_factor is not None else span,
             )
-        straight_all = mv.path == "straight"
+        # force-controlled motion is Cartesian by nature: its nominal path is a straight line
+        straight_all = mv.path == "straight" or bool(mv.forces)
         if isinstance(mv.target, ir.JointTarget):
             goal = q0.copy()
             for j, e in zip(mv.target.joints, mv.target.values, strict=True):
