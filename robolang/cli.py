@@ -356,8 +356,6 @@ def _cmd_run(args: argparse.Namespace) -> int:
     if dialect not in ("al", "aml"):
         raise UsageError(
             f"{args.file}: cannot tell the language from the extension; use .al or .aml, or --dialect")
-    if args.backend == "bullet":
-        raise UsageError("the PyBullet backend is not built yet; use --backend kinematic")
     if args.max_sim_time <= 0:
         raise UsageError("--max-sim-time must be positive")
     if not 1 <= args.tick_hz <= 10000:
@@ -368,6 +366,12 @@ def _cmd_run(args: argparse.Namespace) -> int:
         cell = load_cell(args.cell or DEFAULT_CELLS[dialect])
         if args.robot is not None:
             cell = with_robot(cell, args.robot)
+        for name in args.without or ():
+            known = {b.name for b in cell.bodies} | {f"{b.name}.hole" for b in cell.bodies if b.hole}
+            if name.lower() not in known:
+                raise UsageError(f"--without {name}: the cell '{cell.name}' has no such body or hole "
+                                 f"(it has: {', '.join(sorted(known)) or 'none'})")
+            cell = cell.without(name.lower())
     except CellError as exc:
         raise UsageError(str(exc)) from None
     report_path = Path(args.report) if args.report else None
@@ -426,7 +430,13 @@ def _cmd_run(args: argparse.Namespace) -> int:
     options = RunOptions(tick_hz=args.tick_hz, max_sim_time=args.max_sim_time, trace=args.trace,
                          answers=tuple(args.answer or ()), read_line=read_line if interactive else None)
     try:
-        result: RunResult = execute(program, cell, args.backend, options, show, sources)
+        gui = False
+        if args.gui:
+            if os.environ.get("DISPLAY") or sys.platform in ("darwin", "win32"):
+                gui = args.backend == "bullet"
+            else:
+                print("robolang: no display here; running headless", file=sys.stderr)
+        result: RunResult = execute(program, cell, args.backend, options, show, sources, gui=gui)
     except Exception:
         write_report(failed_report("error", "internal error", EXIT_INTERNAL, []))
         raise
@@ -472,7 +482,11 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("run", help="run a program on a simulated workcell")
     p.add_argument("file", metavar="FILE", help=".al or .aml program file")
     p.add_argument("--backend", choices=("kinematic", "bullet"), default="kinematic",
-                   help="kinematic (exact tracking, scripted forces; the default until PyBullet lands)")
+                   help="kinematic (exact tracking, scripted forces; the default) or bullet (PyBullet "
+                        "physics: contacts, grasping, the wrist sensor)")
+    p.add_argument("--gui", action="store_true", help="bullet: open PyBullet's window (needs a display)")
+    p.add_argument("--without", action="append", metavar="BODY",
+                   help="run the cell without a body, or without a block's hole (NAME.hole)")
     p.add_argument("--cell", help="workcell name or .toml file (default: 'default' for AL, 'rs1' for AML)")
     p.add_argument("--robot", help="replace the cell's first arm by this robot model")
     p.add_argument("--dialect", choices=("al", "aml"), help="the language (default: from the extension)")

@@ -315,6 +315,9 @@ class AmlChecker(Reporter):
         if name in ("PRINT", "DISPLAY"):
             items = tuple(self.expr(a, allow_string=True) for a in call.args)
             return [ir.Print(items, call.span)]
+        if name == "ABORT":  # robolang extension: end the run with a message (exit 3)
+            items = tuple(self.expr(a, allow_string=True) for a in call.args)
+            return [ir.Abort(items, call.span)]
         if name == "SPEED":
             if self._arity(call):
                 return [ir.Effect("speed", (self.expr(call.args[0]),), call.span)]

@@ -58,6 +58,7 @@ ROUTINES: Mapping[str, tuple[int, int]] = {
     "SPEED": (1, 1),
     "GUIDE": (1, 1),
     "PRINT": (0, 99),
+    "ABORT": (0, 99),
     "DISPLAY": (0, 99),
     "EULERROT": (1, 1),
     "DOT": (2, 2),
@@ -72,4 +73,4 @@ ROUTINES: Mapping[str, tuple[int, int]] = {
 }
 
 #: Routines that are statements (their value, if any, is not used).
-STATEMENT_ROUTINES = frozenset({"MOVE", "DMOVE", "SPEED", "GUIDE", "PRINT", "DISPLAY"})
+STATEMENT_ROUTINES = frozenset({"MOVE", "DMOVE", "SPEED", "GUIDE", "PRINT", "DISPLAY", "ABORT"})

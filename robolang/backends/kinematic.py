@@ -102,6 +102,10 @@ class KinematicBackend:
         if held is not None:
             self._stale.add(held[0])
 
+    def collisions(self) -> list[tuple[str, str]]:
+        """Without bodies nothing collides."""
+        return []
+
     def object_poses(self) -> Mapping[str, FloatArray]:
         """The kinematic cell has no bodies."""
         return {}

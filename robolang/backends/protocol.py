@@ -58,6 +58,10 @@ class Backend(Protocol):
         """The program unfixed frame ``name``."""
         ...
 
+    def collisions(self) -> list[tuple[str, str]]:
+        """Unexpected contacts after the last step: (arm link, other body) pairs."""
+        ...
+
     def object_poses(self) -> Mapping[str, FloatArray]:
         """Poses (station ← object, 4x4) of the cell's bodies."""
         ...

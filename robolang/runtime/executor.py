@@ -366,6 +366,13 @@ class Executor:
             self.backend.command(m.arm, self._setpoint(m))
         self.backend.step(steps * self.dt)
         self._wrench.clear()
+        if not self.backend.exact:
+            hits = self.backend.collisions()
+            if hits:
+                link, other = hits[0]
+                raise RuntimeFailure(
+                    "E716", f"unexpected collision: {link} touches {other}", span,
+                    hint="move around it: add a via point or an approach from above")
         # monitors first: one that trips on a motion's last tick still stops it there
         self._check_guards()
         self._check_monitors()

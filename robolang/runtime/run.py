@@ -7,6 +7,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from robolang.backends.kinematic import KinematicBackend
+from robolang.backends.protocol import Backend
 from robolang.diagnostics import Diagnostic
 from robolang.ir import nodes as ir
 from robolang.runtime.executor import Executor, RunEvent, RunOptions, RunResult
@@ -15,7 +16,7 @@ from robolang.workcell.cell import Cell, load_cell
 
 #: The cell each dialect runs in when none is given.
 DEFAULT_CELLS = {"al": "default", "aml": "rs1"}
-BACKENDS = ("kinematic",)
+BACKENDS = ("bullet", "kinematic")
 
 
 def with_robot(cell: Cell, model: str) -> Cell:
@@ -38,11 +39,18 @@ def execute(
     options: RunOptions | None = None,
     on_event: Callable[[RunEvent], None] | None = None,
     sources: dict[str, SourceFile] | None = None,
+    gui: bool = False,
 ) -> RunResult:
     """Run a checked program in ``cell`` on the named backend; the backend is always closed."""
-    if backend != "kinematic":
+    world: Backend
+    if backend == "kinematic":
+        world = KinematicBackend(cell)
+    elif backend == "bullet":
+        from robolang.backends.bullet import BulletBackend
+
+        world = BulletBackend(cell, gui=gui)
+    else:
         raise ValueError(f"unknown backend {backend!r} (available: {', '.join(BACKENDS)})")
-    world = KinematicBackend(cell)
     try:
         return Executor(program, world, cell, options, on_event, dict(sources or {})).run()
     finally:

@@ -63,15 +63,59 @@ class Surface:
         return all((x - hx) ** 2 + (y - hy) ** 2 > r * r for hx, hy, r in self.holes)
 
 
+#: Body shapes a cell can declare.
+SHAPES = ("box", "cylinder", "sphere", "block_with_hole")
+
+
+@dataclass(frozen=True)
+class Body:
+    """A body of the cell (PyBullet backend): its shape, where it is, and how it behaves.
+
+    ``pose`` is station ← the body's centre (a cylinder's axis is its z). ``size`` is
+    (x, y, z) for boxes and blocks, (diameter, diameter, length) for cylinders, (d, d, d) for
+    spheres; a cylinder with a ``head`` (diameter, length) on its top end is a bolt or a peg with
+    a collar. ``hole`` (diameter, depth, x, y) is a vertical hole drilled from the top face of a
+    ``block_with_hole`` at (x, y) of its centre. ``mass`` 0 makes it static. SI units.
+    """
+
+    name: str
+    shape: str
+    size: tuple[float, float, float]
+    pose: FloatArray
+    mass: float = 0.0
+    friction: float = 0.8
+    stiffness: float | None = None  # contact stiffness N/m (None: PyBullet's rigid default)
+    damping: float | None = None
+    hole: tuple[float, float, float, float] | None = None
+    head: tuple[float, float] | None = None  # a cylinder's head (diameter, length) on its top: a bolt
+    color: tuple[float, float, float, float] = (0.6, 0.6, 0.65, 1.0)
+    line: int = 0
+
+
 @dataclass(frozen=True)
 class Cell:
-    """A workcell: arms by name, surfaces, and where it was read from."""
+    """A workcell: arms by name, surfaces, bodies, and where it was read from."""
 
     name: str
     title: str
     arms: Mapping[str, ArmSpec]
     surfaces: tuple[Surface, ...]
     source: str
+    bodies: tuple[Body, ...] = ()
+    table_height: float | None = None  # a static table top at this z (PyBullet backend)
+
+    def without(self, body: str) -> Cell:
+        """The same cell without one body (or, for a block, without its hole)."""
+        from dataclasses import replace
+
+        out = []
+        for b in self.bodies:
+            if b.name == body:
+                continue
+            if f"{b.name}.hole" == body:
+                b = replace(b, shape="box", hole=None)
+            out.append(b)
+        return replace(self, bodies=tuple(out))
 
     def arm_of_hand(self, hand: str) -> ArmSpec | None:
         """The arm whose hand is called ``hand``."""
@@ -118,10 +162,11 @@ def load_cell_file(path: Path) -> Cell:
         line = getattr(exc, "lineno", None)
         where = f"{path}:{line}" if line else str(path)
         raise CellError(f"{where}: invalid TOML: {getattr(exc, 'msg', exc)}") from None
-    return _cell(data, path, _lines(text, "arm"), _lines(text, "surface"))
+    return _cell(data, path, _lines(text, "arm"), _lines(text, "surface"), _lines(text, "body"))
 
 
-def _cell(data: dict[str, Any], path: Path, arm_lines: list[int], surface_lines: list[int]) -> Cell:
+def _cell(data: dict[str, Any], path: Path, arm_lines: list[int], surface_lines: list[int],
+          body_lines: list[int]) -> Cell:
     file = str(path)
     try:
         length = units.unit(str(data.get("length_unit", "m")))
@@ -144,8 +189,71 @@ def _cell(data: dict[str, Any], path: Path, arm_lines: list[int], surface_lines:
     for i, s in enumerate(data.get("surface", [])):
         where = f"{file}:{surface_lines[i]}" if i < len(surface_lines) else file
         surfaces.append(_surface(s, where, length))
-    return Cell(
-        str(data.get("name", path.stem)), str(data.get("title", path.stem)), arms, tuple(surfaces), file
+    bodies: list[Body] = []
+    for i, b in enumerate(data.get("body", [])):
+        where = f"{file}:{body_lines[i]}" if i < len(body_lines) else file
+        body = _body(b, where, length, angle, body_lines[i] if i < len(body_lines) else 0)
+        if any(o.name == body.name for o in bodies):
+            raise CellError(f"{where}: a second body called {body.name!r}")
+        bodies.append(body)
+    table = data.get("table_height")
+    return Cell(str(data.get("name", path.stem)), str(data.get("title", path.stem)), arms,
+                tuple(surfaces), file, tuple(bodies),
+                None if table is None else _number(table, file, "table_height") * length.scale)
+
+
+def _body(b: dict[str, Any], where: str, length: units.Unit, angle: units.Unit, line: int) -> Body:
+    for key in ("name", "shape", "size"):
+        if key not in b:
+            raise CellError(f"{where}: [[body]] needs {key!r}")
+    shape = str(b["shape"])
+    if shape not in SHAPES:
+        raise CellError(f"{where}: shape must be one of {', '.join(SHAPES)}, not {shape!r}")
+    size = b["size"]
+    want = 3 if shape in ("box", "block_with_hole") else 2 if shape == "cylinder" else 1
+    if not isinstance(size, list) or len(size) != want:
+        what = {3: "[x, y, z]", 2: "[diameter, length]", 1: "[diameter]"}[want]
+        raise CellError(f"{where}: size of a {shape} is {what}")
+    s = [_number(v, where, "size") * length.scale for v in size]
+    if min(s) <= 0:
+        raise CellError(f"{where}: sizes must be positive")
+    full = (s[0], s[1], s[2]) if want == 3 else (s[0], s[0], s[1]) if want == 2 else (s[0],) * 3
+    try:
+        pose = placement(b.get("at"), length, angle, where, "at")
+    except RobotModelError as exc:
+        raise CellError(str(exc)) from None
+    hole = None
+    if shape == "block_with_hole":
+        h = b.get("hole")
+        if not isinstance(h, dict) or "diameter" not in h or "depth" not in h:
+            raise CellError(f"{where}: a block_with_hole needs hole = {{ diameter = …, depth = … }}")
+        hd = _number(h["diameter"], where, "hole.diameter") * length.scale
+        depth = _number(h["depth"], where, "hole.depth") * length.scale
+        hx, hy = (_number(v, where, "hole.at") * length.scale for v in h.get("at", [0, 0]))
+        if not (0 < hd < min(full[0], full[1]) and 0 < depth <= full[2]):
+            raise CellError(f"{where}: the hole must fit inside the block")
+        hole = (hd, depth, hx, hy)
+    head = None
+    if "head" in b:
+        hd_ = b["head"]
+        if shape != "cylinder" or not isinstance(hd_, dict) or "diameter" not in hd_ or "length" not in hd_:
+            raise CellError(f"{where}: a head (diameter, length) goes on a cylinder")
+        head = (_number(hd_["diameter"], where, "head.diameter") * length.scale,
+                _number(hd_["length"], where, "head.length") * length.scale)
+    color = b.get("color", [0.6, 0.6, 0.65, 1.0])
+    if not isinstance(color, list) or len(color) not in (3, 4):
+        raise CellError(f"{where}: color is [r, g, b] or [r, g, b, a] in 0…1")
+    rgba = (*(float(c) for c in color), *((1.0,) if len(color) == 3 else ()))
+    stiffness = b.get("stiffness_N_per_mm")
+    damping = b.get("damping_N_s_per_mm")
+    return Body(
+        str(b["name"]).lower(), shape, full, pose,
+        mass=_number(b.get("mass", 0.0), where, "mass"),
+        friction=_number(b.get("friction", 0.8), where, "friction"),
+        stiffness=None if stiffness is None else _number(stiffness, where, "stiffness_N_per_mm") * 1000.0,
+        damping=None if damping is None else _number(damping, where, "damping_N_s_per_mm") * 1000.0,
+        hole=hole, head=head, color=rgba,  # type: ignore[arg-type]
+        line=line,
     )
 
 

@@ -116,7 +116,7 @@ def test_the_seed_bolt_program_runs(run_cli: Run) -> None:
         (["run", "missing.al"], "no such file"),
         (["run", "x.txt"], "cannot tell the language"),
         (["run", "{ok}", "--cell", "nowhere"], "unknown cell"),
-        (["run", "{ok}", "--backend", "bullet"], "PyBullet backend is not built yet"),
+        (["run", "{ok}", "--without", "anvil"], "has no such body or hole"),
         (["run", "{ok}", "--max-sim-time", "-3"], "must be a positive number"),
         (["run", "{ok}", "--robot", "pumaa"], "unknown robot"),
         (["run", "{ok}", "--backend", "physics"], "invalid choice"),

@@ -1,0 +1,433 @@
+"""The PyBullet backend: the cell's arms, hands, bodies and contacts in a physics simulation.
+
+Settings follow the measured notes (docs/pages/simulation.md): 240 Hz steps, 50 solver
+iterations, no sub-steps (they break the force sensor), soft contacts on the fingers and on
+bodies that ask for them, and the wrist sensor tared once at the start with the hand still.
+
+* **Arms** are the DH models' URDFs (with :mod:`robolang.backends.bullet_model`'s gripper),
+  position-controlled to the executor's set-points with the joints' own speed limits.
+* **Wrist sensor**: PyBullet's reaction wrench on the fixed joint between flange and palm,
+  tared, turned into what the environment exerts on the hand, in the station frame, torque
+  about the tool point (the :class:`~robolang.backends.protocol.Backend` convention).
+* **Fingers** close under a force limit and stop on what they meet. A grasped body is held by
+  friction; because friction alone lets a body creep in a fast move, a *grasp assist* fixes it
+  to the palm — but only while both fingers touch the body with a normal force above
+  :data:`GRASP_FORCE` and the hand is not opening. Opening the hand releases it at once.
+* **Collisions**: any contact of an arm link (not the palm or fingers) with another body is an
+  unexpected collision, reported by :meth:`BulletBackend.collisions`.
+"""
+
+from __future__ import annotations
+
+import math
+import tempfile
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+
+from robolang.backends.bullet_model import FINGER_JOINTS, SENSOR_JOINT, gripper_urdf
+from robolang.backends.quiet import quiet_stdout
+from robolang.spatial.types import FloatArray
+from robolang.workcell.cell import ArmSpec, Body, Cell
+
+with quiet_stdout():  # pybullet's import leaves a C-level banner that would reach stdout/stderr
+    import pybullet as p
+
+TIME_STEP = 1.0 / 240.0
+SOLVER_ITERATIONS = 50
+#: Finger closing force (N) and finger contact stiffness/damping (soft, per the notes).
+GRIP_FORCE = 20.0
+FINGER_STIFFNESS = 1.0e6
+FINGER_DAMPING = 2.0e3
+FINGER_FRICTION = 1.5
+#: Normal force (N) each finger must press with before the grasp assist holds the body.
+GRASP_FORCE = 2.0
+#: Joint motor force limits (N·m or N): strong enough to track, like a position-controlled arm.
+ARM_FORCE = 2000.0
+POSITION_GAIN = 0.3
+VELOCITY_GAIN = 1.0
+
+
+def _pose(t: FloatArray) -> tuple[list[float], list[float]]:
+    """(position, quaternion xyzw) of a 4x4."""
+    m = np.asarray(t, dtype=float)
+    r = m[:3, :3]
+    tr = float(np.trace(r))
+    if tr > 0:
+        s = math.sqrt(tr + 1.0) * 2
+        q = [(r[2, 1] - r[1, 2]) / s, (r[0, 2] - r[2, 0]) / s, (r[1, 0] - r[0, 1]) / s, 0.25 * s]
+    else:
+        i = int(np.argmax(np.diag(r)))
+        j, k = (i + 1) % 3, (i + 2) % 3
+        s = math.sqrt(1.0 + r[i, i] - r[j, j] - r[k, k]) * 2
+        q = [0.0, 0.0, 0.0, (r[k, j] - r[j, k]) / s]
+        q[i] = 0.25 * s
+        q[j] = (r[j, i] + r[i, j]) / s
+        q[k] = (r[k, i] + r[i, k]) / s
+    return [float(v) for v in m[:3, 3]], [float(v) for v in q]
+
+
+def _matrix(position: object, quaternion: object) -> FloatArray:
+    m = np.eye(4)
+    m[:3, :3] = np.array(p.getMatrixFromQuaternion(quaternion)).reshape(3, 3)
+    m[:3, 3] = np.asarray(position, dtype=float)
+    return m
+
+
+def block_with_hole_mesh(size: tuple[float, float, float], hole: tuple[float, float, float, float],
+                         segments: int = 48) -> tuple[list[list[float]], list[int]]:
+    """A closed triangle mesh of a box (centred at the origin) with a blind vertical hole.
+
+    Hand-written (no mesh library is installed): the top face is the ring between the hole's
+    circle and the box outline, seen from the hole's centre (the outline is star-shaped from
+    any interior point), so each circle vertex pairs with the outline point on the same ray.
+    """
+    sx, sy, sz = (v / 2 for v in size)
+    diameter, depth, hx, hy = hole
+    r = diameter / 2
+    corners = [math.atan2(cy - hy, cx - hx) for cx, cy in ((sx, sy), (-sx, sy), (-sx, -sy), (sx, -sy))]
+    angles = sorted({*(2 * math.pi * i / segments - math.pi for i in range(segments)), *corners})
+    ring: list[tuple[float, float]] = []
+    outline: list[tuple[float, float]] = []
+    for a in angles:
+        c, s = math.cos(a), math.sin(a)
+        ring.append((hx + r * c, hy + r * s))
+        # distance along the ray to the box outline
+        tx = ((sx if c > 0 else -sx) - hx) / c if abs(c) > 1e-12 else math.inf
+        ty = ((sy if s > 0 else -sy) - hy) / s if abs(s) > 1e-12 else math.inf
+        t = min(tx, ty)
+        outline.append((hx + t * c, hy + t * s))
+    n = len(angles)
+    top, bottom, floor = sz, -sz, sz - depth
+    verts: list[list[float]] = []
+
+    def add(x: float, y: float, z: float) -> int:
+        verts.append([x, y, z])
+        return len(verts) - 1
+
+    ring_top = [add(x, y, top) for x, y in ring]
+    ring_floor = [add(x, y, floor) for x, y in ring]
+    out_top = [add(x, y, top) for x, y in outline]
+    out_bottom = [add(x, y, bottom) for x, y in outline]
+    centre_floor = add(hx, hy, floor)
+    centre_bottom = add(hx, hy, bottom)
+    tris: list[int] = []
+    for i in range(n):
+        j = (i + 1) % n
+        tris += [ring_top[i], out_top[i], out_top[j], ring_top[i], out_top[j], ring_top[j]]  # top ring
+        tris += [out_top[i], out_bottom[i], out_bottom[j], out_top[i], out_bottom[j], out_top[j]]  # sides
+        tris += [ring_top[i], ring_top[j], ring_floor[j], ring_top[i], ring_floor[j], ring_floor[i]]  # hole wall
+        tris += [centre_floor, ring_floor[j], ring_floor[i]]  # hole bottom
+        tris += [centre_bottom, out_bottom[i], out_bottom[j]]  # block bottom
+    return verts, tris
+
+
+class BulletBackend:
+    """A :class:`~robolang.backends.protocol.Backend` on PyBullet (see the module docstring)."""
+
+    exact = False
+
+    def __init__(self, cell: Cell, gui: bool = False) -> None:
+        self.cell = cell
+        with quiet_stdout():
+            self.client = p.connect(p.GUI if gui else p.DIRECT)
+        self._tmp = tempfile.TemporaryDirectory(prefix="robolang-bullet-")
+        c = self.client
+        p.resetSimulation(physicsClientId=c)
+        p.setGravity(0, 0, -9.81, physicsClientId=c)
+        p.setPhysicsEngineParameter(fixedTimeStep=TIME_STEP, numSolverIterations=SOLVER_ITERATIONS,
+                                    numSubSteps=0, deterministicOverlappingPairs=1, physicsClientId=c)
+        self.names: dict[int, str] = {}
+        self.bodies: dict[str, int] = {}
+        self.dynamic: dict[str, int] = {}
+        if cell.table_height is not None:
+            self._table(cell.table_height)
+        for body in cell.bodies:
+            self._add_body(body)
+        self.arms: dict[str, _Arm] = {}
+        for name, spec in cell.arms.items():
+            self.arms[name] = _Arm(self, spec, Path(self._tmp.name) / f"{name}.urdf")
+        self.time = 0.0
+        for _ in range(int(0.25 / TIME_STEP)):  # settle bodies and the hand, then tare
+            self._step_once()
+        for arm in self.arms.values():
+            arm.tare()
+
+    # ---- world ----------------------------------------------------------------------------
+    def _table(self, height: float) -> None:
+        c = self.client
+        half = [2.0, 2.0, 0.05]
+        shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
+        vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[0.55, 0.45, 0.35, 1],
+                                  physicsClientId=c)
+        uid = p.createMultiBody(0, shape, vis, [0.0, 0.0, height - half[2]], physicsClientId=c)
+        p.changeDynamics(uid, -1, lateralFriction=0.8, physicsClientId=c)
+        self.names[uid] = "table"
+        self.bodies["table"] = uid
+
+    def _add_body(self, body: Body) -> None:
+        c = self.client
+        sx, sy, sz = body.size
+        if body.shape == "box":
+            col = p.createCollisionShape(p.GEOM_BOX, halfExtents=[sx / 2, sy / 2, sz / 2], physicsClientId=c)
+            vis = p.createVisualShape(p.GEOM_BOX, halfExtents=[sx / 2, sy / 2, sz / 2], rgbaColor=body.color,
+                                      physicsClientId=c)
+        elif body.shape == "cylinder" and body.head is not None:
+            hd, hl = body.head
+            at = [[0.0, 0.0, 0.0], [0.0, 0.0, sz / 2 + hl / 2]]
+            col = p.createCollisionShapeArray([p.GEOM_CYLINDER] * 2, radii=[sx / 2, hd / 2], lengths=[sz, hl],
+                                              collisionFramePositions=at, physicsClientId=c)
+            vis = p.createVisualShapeArray([p.GEOM_CYLINDER] * 2, radii=[sx / 2, hd / 2], lengths=[sz, hl],
+                                           visualFramePositions=at, rgbaColors=[body.color] * 2,
+                                           physicsClientId=c)
+        elif body.shape == "cylinder":
+            col = p.createCollisionShape(p.GEOM_CYLINDER, radius=sx / 2, height=sz, physicsClientId=c)
+            vis = p.createVisualShape(p.GEOM_CYLINDER, radius=sx / 2, length=sz, rgbaColor=body.color,
+                                      physicsClientId=c)
+        elif body.shape == "sphere":
+            col = p.createCollisionShape(p.GEOM_SPHERE, radius=sx / 2, physicsClientId=c)
+            vis = p.createVisualShape(p.GEOM_SPHERE, radius=sx / 2, rgbaColor=body.color, physicsClientId=c)
+        else:
+            assert body.hole is not None
+            verts, tris = block_with_hole_mesh(body.size, body.hole)
+            col = p.createCollisionShape(p.GEOM_MESH, vertices=verts, indices=tris,
+                                         flags=p.GEOM_FORCE_CONCAVE_TRIMESH, physicsClientId=c)
+            vis = p.createVisualShape(p.GEOM_MESH, vertices=verts, indices=tris, rgbaColor=body.color,
+                                      physicsClientId=c)
+        pos, orn = _pose(body.pose)
+        uid = p.createMultiBody(body.mass, col, vis, pos, orn, physicsClientId=c)
+        p.changeDynamics(uid, -1, lateralFriction=body.friction, physicsClientId=c)
+        if body.stiffness is not None:
+            p.changeDynamics(uid, -1, contactStiffness=body.stiffness,
+                             contactDamping=body.damping if body.damping is not None else 100.0,
+                             physicsClientId=c)
+        self.names[uid] = body.name
+        self.bodies[body.name] = uid
+        if body.mass > 0:
+            self.dynamic[body.name] = uid
+
+    # ---- protocol -------------------------------------------------------------------------
+    def joint_positions(self, arm: str) -> FloatArray:
+        """Measured joint values."""
+        return self.arms[arm].positions()
+
+    def command(self, arm: str, q: FloatArray) -> None:
+        """Position set-point for the next steps."""
+        self.arms[arm].command(np.asarray(q, dtype=float))
+
+    def command_gripper(self, arm: str, opening: float) -> None:
+        """Fingers towards ``opening`` under the grip force."""
+        self.arms[arm].command_gripper(opening)
+
+    def gripper(self, arm: str) -> tuple[float, bool]:
+        """Opening (m) and whether the fingers still move."""
+        return self.arms[arm].gripper()
+
+    def step(self, dt: float) -> None:
+        """Advance by ``dt`` (a whole number of physics steps)."""
+        for _ in range(max(1, round(dt / TIME_STEP))):
+            self._step_once()
+
+    def _step_once(self) -> None:
+        p.stepSimulation(physicsClientId=self.client)
+        self.time += TIME_STEP
+        for arm in self.arms.values():
+            arm.after_step()
+
+    def wrench(self, arm: str) -> FloatArray:
+        """Tared wrist wrench: environment on hand, station frame, torque about the tool point."""
+        return self.arms[arm].wrench()
+
+    def pinch(self, arm: str) -> tuple[float, float]:
+        """Normal force each finger presses on bodies with (N)."""
+        return self.arms[arm].pinch()
+
+    def attach(self, arm: str, name: str, relation: FloatArray) -> None:
+        """Affixment is the program's bookkeeping; the physics holds what the hand grasps."""
+
+    def detach(self, name: str) -> None:
+        """See :meth:`attach`."""
+
+    def object_poses(self) -> Mapping[str, FloatArray]:
+        """Poses of the cell's movable bodies."""
+        return {name: _matrix(*p.getBasePositionAndOrientation(uid, physicsClientId=self.client))
+                for name, uid in self.dynamic.items()}
+
+    def collisions(self) -> list[tuple[str, str]]:
+        """Unexpected contacts: (arm link, other body) pairs touching after the last step."""
+        out = []
+        for arm in self.arms.values():
+            out += arm.collisions()
+        return out
+
+    def close(self) -> None:
+        """Disconnect and remove the generated files."""
+        if self.client is not None and self.client >= 0:
+            try:
+                p.disconnect(physicsClientId=self.client)
+            except p.error:
+                pass
+            self.client = -1
+        self._tmp.cleanup()
+
+
+class _Arm:
+    """One arm in the simulation: joints, gripper, wrist sensor, grasp assist."""
+
+    def __init__(self, world: BulletBackend, spec: ArmSpec, urdf_path: Path) -> None:
+        self.world = world
+        self.spec = spec
+        self.robot = spec.robot
+        c = world.client
+        lo, hi = spec.hand_range
+        urdf_path.write_text(gripper_urdf(self.robot, hi), encoding="utf-8")
+        pos, orn = _pose(self.robot.base)
+        self.uid = p.loadURDF(str(urdf_path), pos, orn, useFixedBase=True,
+                              flags=p.URDF_USE_INERTIA_FROM_FILE, physicsClientId=c)
+        world.names[self.uid] = spec.name
+        index = {p.getJointInfo(self.uid, j, physicsClientId=c)[1].decode(): j
+                 for j in range(p.getNumJoints(self.uid, physicsClientId=c))}
+        self.link_names = {j: p.getJointInfo(self.uid, j, physicsClientId=c)[12].decode()
+                           for j in range(p.getNumJoints(self.uid, physicsClientId=c))}
+        self.joints = [index[f"joint{i + 1}"] for i in range(self.robot.dof)]
+        self.sensor = index[SENSOR_JOINT]
+        self.fingers = [index[n] for n in FINGER_JOINTS]
+        self.tool_link = index["tool_joint"]
+        self.hand_links = {self.sensor, *self.fingers, self.tool_link}
+        p.enableJointForceTorqueSensor(self.uid, self.sensor, True, physicsClientId=c)
+        for f in self.fingers:
+            p.changeDynamics(self.uid, f, lateralFriction=FINGER_FRICTION, contactStiffness=FINGER_STIFFNESS,
+                             contactDamping=FINGER_DAMPING, physicsClientId=c)
+        q0 = self.robot.posture(spec.start)
+        for j, v in zip(self.joints, q0, strict=True):
+            p.resetJointState(self.uid, j, float(v), physicsClientId=c)
+        self.target = q0.copy()
+        self.grip_target = hi
+        for f in self.fingers:
+            p.resetJointState(self.uid, f, hi / 2, physicsClientId=c)
+        self.forces = [ARM_FORCE] * self.robot.dof
+        self.velocity = [j.max_velocity for j in self.robot.joints]
+        self._apply()
+        self._tare = np.zeros(6)
+        self._last_opening = hi
+        self._history: list[float] = []
+        self.grasp: tuple[int, int] | None = None  # (constraint, body)
+
+    def _apply(self) -> None:
+        c = self.world.client
+        p.setJointMotorControlArray(self.uid, self.joints, p.POSITION_CONTROL,
+                                    targetPositions=[float(v) for v in self.target],
+                                    forces=self.forces, positionGains=[POSITION_GAIN] * len(self.joints),
+                                    velocityGains=[VELOCITY_GAIN] * len(self.joints), physicsClientId=c)
+        half = self.grip_target / 2
+        p.setJointMotorControlArray(self.uid, self.fingers, p.POSITION_CONTROL,
+                                    targetPositions=[half, half], forces=[GRIP_FORCE, GRIP_FORCE],
+                                    positionGains=[0.05, 0.05], physicsClientId=c)
+
+    def positions(self) -> FloatArray:
+        states = p.getJointStates(self.uid, self.joints, physicsClientId=self.world.client)
+        return np.array([s[0] for s in states])
+
+    def command(self, q: FloatArray) -> None:
+        self.target = q
+        self._apply()
+
+    def command_gripper(self, opening: float) -> None:
+        lo, hi = self.spec.hand_range
+        self.grip_target = min(max(opening, lo), hi)
+        if self.grasp is not None and self.grip_target > self._last_opening + 1e-4:
+            self._release()
+        self._history.clear()
+        self._apply()
+
+    def opening(self) -> float:
+        states = p.getJointStates(self.uid, self.fingers, physicsClientId=self.world.client)
+        return float(states[0][0] + states[1][0])
+
+    def gripper(self) -> tuple[float, bool]:
+        now = self.opening()
+        at_goal = abs(now - self.grip_target) < 2e-4
+        # stopped on something: over the last 50 ms the fingers moved less than 0.2 mm
+        window = self._history[-12:]
+        stalled = len(window) == 12 and max(window) - min(window) < 2e-4
+        return now, not (at_goal or stalled)
+
+    def after_step(self) -> None:
+        now = self.opening()
+        self._history.append(now)
+        del self._history[:-24]
+        self._last_opening = now
+        self._grasp_assist()
+
+    def _finger_contacts(self) -> list[dict[int, float]]:
+        c = self.world.client
+        out = []
+        for f in self.fingers:
+            by_body: dict[int, float] = {}
+            for cp in p.getContactPoints(bodyA=self.uid, linkIndexA=f, physicsClientId=c):
+                if cp[2] != self.uid and cp[9] > 0:
+                    by_body[cp[2]] = by_body.get(cp[2], 0.0) + cp[9]
+            out.append(by_body)
+        return out
+
+    def _grasp_assist(self) -> None:
+        if self.grasp is not None:
+            return
+        left, right = self._finger_contacts()
+        for body in set(left) & set(right):
+            if body in self.world.dynamic.values() and left[body] > GRASP_FORCE and right[body] > GRASP_FORCE:
+                c = self.world.client
+                # constraint frames are relative to the links' centres of mass (getLinkState [0], [1])
+                palm = p.getLinkState(self.uid, self.sensor, computeForwardKinematics=1, physicsClientId=c)
+                palm_t = _matrix(palm[0], palm[1])
+                obj_t = _matrix(*p.getBasePositionAndOrientation(body, physicsClientId=c))
+                rel = np.linalg.inv(palm_t) @ obj_t
+                pos, orn = _pose(rel)
+                cid = p.createConstraint(self.uid, self.sensor, body, -1, p.JOINT_FIXED, [0, 0, 0],
+                                         pos, [0, 0, 0], orn, physicsClientId=c)
+                p.changeConstraint(cid, maxForce=200.0, physicsClientId=c)
+                self.grasp = (cid, body)
+                return
+
+    def _release(self) -> None:
+        if self.grasp is not None:
+            p.removeConstraint(self.grasp[0], physicsClientId=self.world.client)
+            self.grasp = None
+
+    def _raw_wrench(self) -> FloatArray:
+        state = p.getJointState(self.uid, self.sensor, physicsClientId=self.world.client)
+        return np.array(state[2], dtype=float)
+
+    def tare(self) -> None:
+        self._tare = self._raw_wrench()
+
+    def wrench(self) -> FloatArray:
+        c = self.world.client
+        raw = self._raw_wrench() - self._tare
+        palm = p.getLinkState(self.uid, self.sensor, computeForwardKinematics=1, physicsClientId=c)
+        # the reaction is what the flange exerts on the hand, in the palm (child link) frame;
+        # with the hand at rest, the environment exerts the opposite
+        r = np.array(p.getMatrixFromQuaternion(palm[5])).reshape(3, 3)
+        force = -(r @ raw[:3])
+        moment = -(r @ raw[3:])
+        tool = self.robot.fk(self.positions())
+        lever = np.asarray(palm[4]) - tool[:3, 3]
+        return np.concatenate([force, moment + np.cross(lever, force)])
+
+    def pinch(self) -> tuple[float, float]:
+        left, right = self._finger_contacts()
+        return sum(left.values()), sum(right.values())
+
+    def collisions(self) -> list[tuple[str, str]]:
+        c = self.world.client
+        out = []
+        for cp in p.getContactPoints(bodyA=self.uid, physicsClientId=c):
+            link, other = cp[3], cp[2]
+            if link in self.hand_links or other == self.uid or cp[9] <= 0:
+                continue
+            if self.grasp is not None and other == self.grasp[1]:
+                continue
+            name = "base" if link < 0 else self.link_names.get(link, str(link))
+            out.append((f"{self.spec.name}.{name}", self.world.names.get(other, str(other))))
+        return sorted(set(out))

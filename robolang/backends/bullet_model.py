@@ -1,0 +1,76 @@
+"""The simulated arm for PyBullet: the DH robot's URDF with a wrist F/T joint and a parallel-jaw gripper.
+
+Links after the arm's ``flange``: ``palm`` on the fixed ``sensor_joint`` (PyBullet's joint
+force/torque sensor goes there: it measures everything the hand touches), two fingers on
+prismatic joints that open symmetrically along the palm's y axis, and a massless ``tool``
+link at the fingertips' centre (the cell's tool frame, the frame ``barm`` reports). The fingers
+reach exactly to the tool point, so what they hold sits where the program's frames say.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from robolang.kinematics.robot import Robot
+from robolang.kinematics.urdf import _f, _inertial, _shape, _vec, matrix_to_xyz_rpy, to_urdf
+
+#: Gripper dimensions (m), documented choices of a small parallel-jaw hand.
+PALM_LENGTH = 0.025
+PALM_WIDTH = 0.05
+FINGER_THICKNESS = 0.008
+FINGER_WIDTH = 0.02
+FINGER_MASS = 0.05
+PALM_MASS = 0.3
+#: Joint indices of the generated model (PyBullet numbers joints in URDF order).
+SENSOR_JOINT = "sensor_joint"
+FINGER_JOINTS = ("finger_left_joint", "finger_right_joint")
+
+
+def gripper_urdf(robot: Robot, max_opening: float) -> str:
+    """URDF text: ``robot`` (its tool transform is the fingertips' centre) with the gripper."""
+    tool = np.array(robot.tool_matrix)
+    bare = to_urdf(robot.with_tool(np.eye(4)))
+    head, _, _ = bare.rpartition('  <link name="tool">')
+    reach = float(np.linalg.norm(tool[:3, 3]))
+    finger_length = max(reach - PALM_LENGTH, 0.02)
+    parts = [head]
+    # the palm, on the sensor joint, oriented like the tool frame
+    xyz, rpy = matrix_to_xyz_rpy(np.block([[tool[:3, :3], np.zeros((3, 1))], [np.zeros((1, 3)), 1.0]]))
+    parts.append('  <link name="palm">\n')
+    parts.append(_inertial(PALM_MASS, (0.0, 0.0, PALM_LENGTH / 2), (0.0, 0.0, 0.0), PALM_LENGTH, PALM_WIDTH / 2))
+    box = f'<box size="{_f(FINGER_WIDTH * 1.5)} {_f(PALM_WIDTH + max_opening)} {_f(PALM_LENGTH)}"/>'
+    parts.append(_shape("visual", (0.0, 0.0, PALM_LENGTH / 2), (0.0, 0.0, 0.0), box))
+    parts.append(_shape("collision", (0.0, 0.0, PALM_LENGTH / 2), (0.0, 0.0, 0.0), box))
+    parts.append("  </link>\n")
+    parts.append(
+        f'  <joint name="{SENSOR_JOINT}" type="fixed">\n    <parent link="flange"/>\n'
+        f'    <child link="palm"/>\n    <origin xyz="0 0 0" rpy="{_vec(rpy)}"/>\n  </joint>\n'
+    )
+    del xyz
+    for name, sign in (("left", 1.0), ("right", -1.0)):
+        link = f"finger_{name}"
+        finger = (
+            f'<box size="{_f(FINGER_WIDTH)} {_f(FINGER_THICKNESS)} {_f(finger_length)}"/>'
+        )
+        centre = (0.0, sign * FINGER_THICKNESS / 2, finger_length / 2)
+        parts.append(f'  <link name="{link}">\n')
+        parts.append(_inertial(FINGER_MASS, centre, (0.0, 0.0, 0.0), finger_length, FINGER_THICKNESS))
+        parts.append(_shape("visual", centre, (0.0, 0.0, 0.0), finger))
+        parts.append(_shape("collision", centre, (0.0, 0.0, 0.0), finger))
+        parts.append("  </link>\n")
+        parts.append(
+            f'  <joint name="finger_{name}_joint" type="prismatic">\n    <parent link="palm"/>\n'
+            f'    <child link="{link}"/>\n    <origin xyz="0 0 {_f(PALM_LENGTH)}" rpy="0 0 0"/>\n'
+            f'    <axis xyz="0 {_f(sign)} 0"/>\n'
+            f'    <limit lower="0" upper="{_f(max_opening / 2)}" effort="100" velocity="0.2"/>\n'
+            "  </joint>\n"
+        )
+    parts.append('  <link name="tool">\n')
+    parts.append(_inertial(0.001, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), 0.002, 0.002))
+    parts.append("  </link>\n")
+    parts.append(
+        '  <joint name="tool_joint" type="fixed">\n    <parent link="palm"/>\n    <child link="tool"/>\n'
+        f'    <origin xyz="0 0 {_f(PALM_LENGTH + finger_length)}" rpy="0 0 0"/>\n  </joint>\n'
+    )
+    parts.append("</robot>\n")
+    return "".join(parts)
