@@ -15,6 +15,7 @@ nav:
   - AL diagnostics: al-diagnostics.md
   - AML language: aml-language.md
   - Running programs: execution.md
+  - Simulation: simulation.md
   - Command line: cli.md
 markdown_extensions:
   - toc:

@@ -437,6 +437,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
             else:
                 print("robolang: no display here; running headless", file=sys.stderr)
         result: RunResult = execute(program, cell, args.backend, options, show, sources, gui=gui)
+    except CellError as exc:
+        write_report(failed_report("error", str(exc), EXIT_USAGE, []))
+        raise UsageError(str(exc)) from None
     except Exception:
         write_report(failed_report("error", "internal error", EXIT_INTERNAL, []))
         raise
@@ -481,9 +484,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("run", help="run a program on a simulated workcell")
     p.add_argument("file", metavar="FILE", help=".al or .aml program file")
-    p.add_argument("--backend", choices=("kinematic", "bullet"), default="kinematic",
-                   help="kinematic (exact tracking, scripted forces; the default) or bullet (PyBullet "
-                        "physics: contacts, grasping, the wrist sensor)")
+    p.add_argument("--backend", choices=("kinematic", "bullet"), default="bullet",
+                   help="bullet (PyBullet physics: contacts, grasping, the wrist sensor; the default) or "
+                        "kinematic (exact tracking, scripted forces)")
     p.add_argument("--gui", action="store_true", help="bullet: open PyBullet's window (needs a display)")
     p.add_argument("--without", action="append", metavar="BODY",
                    help="run the cell without a body, or without a block's hole (NAME.hole)")

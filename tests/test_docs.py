@@ -126,7 +126,7 @@ def test_toml_blocks_are_valid_robot_models(page: str, line: int, block: str,
 
     path = tmp_path / "model.toml"
     path.write_text(block, encoding="utf-8")
-    if page == "execution.md":  # the workcell format
+    if page == "simulation.md":  # the workcell format
         cell = load_cell_file(path)
         assert cell.arms
         return

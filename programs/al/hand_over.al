@@ -3,7 +3,8 @@ BEGIN "hand over"
     part to a meeting frame, the yellow arm takes it over. }
   EVENT ready, released;
   FRAME meet, part_b;
-  meet   ← FRAME(ROT(yhat, 90*deg), VECTOR(25, 20, 10)*inches);
+  { the blue hand reaches out towards the yellow arm (its z along +y) }
+  meet   ← FRAME(ROT(xhat, -90*deg), VECTOR(28, 18, 8)*inches);
   part_b ← FRAME(ROT(xhat, 180*deg), VECTOR(15, 20, 0.5)*inches);
 
   COBEGIN
@@ -20,8 +21,9 @@ BEGIN "hand over"
     BEGIN "yellow"
       OPEN yhand TO 2*inches;
       WAIT ready;
-      MOVE yarm TO meet * TRANS(ROT(zhat, 180*deg), 1*zhat*inches)
-           WITH APPROACH = 3*xhat*inches;
+      { facing the blue hand: 2 in beyond its fingertips, the yellow hand's z pointing back }
+      MOVE yarm TO meet * TRANS(ROT(xhat, 180*deg), 2*zhat*inches)
+           WITH APPROACH = 3*yhat*inches;
       CLOSE yhand TO 0.5*inches;
       SIGNAL released;
       MOVE yarm TO ypark;

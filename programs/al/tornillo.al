@@ -22,6 +22,7 @@ BEGIN "tornillo"
   MOVE barm TO agarre WITH APPROACH = 3*Z*pulgadas WITH DURATION = 3*segundos;
   CLOSE bhand TO 0.25*pulgadas;
   IF bhand < 0.5*pulgadas THEN ABORT("no se pudo agarrar el tornillo");
+  PRINT("agarrado: la pinza mide ", bhand);
   AFFIX punta_tornillo TO barm RIGIDLY;
 
   { --- transfer: leave the feeder along its z axis, arrive half an inch over the hole --- }
@@ -32,7 +33,7 @@ BEGIN "tornillo"
        WITH DURATION = 5*segundos;
 
   { --- the seed's force test --- }
-  MOVE barm TO ⊗ - 1*Z*pulgadas WITH DURATION = 3*segundos
+  MOVE barm TO ⊗ - 1*Z*pulgadas WITH DURATION = 6*segundos
        ON FORCE(Z) > 10*onzas DO ABORT("No hay agujero");
 
   { --- insert under force control, complying sideways (seed) --- }

@@ -29,7 +29,7 @@ import numpy as np
 from robolang.backends.bullet_model import FINGER_JOINTS, SENSOR_JOINT, gripper_urdf
 from robolang.backends.quiet import quiet_stdout
 from robolang.spatial.types import FloatArray
-from robolang.workcell.cell import ArmSpec, Body, Cell
+from robolang.workcell.cell import ArmSpec, Body, Cell, CellError
 
 with quiet_stdout():  # pybullet's import leaves a C-level banner that would reach stdout/stderr
     import pybullet as p
@@ -38,11 +38,14 @@ TIME_STEP = 1.0 / 240.0
 SOLVER_ITERATIONS = 50
 #: Finger closing force (N) and finger contact stiffness/damping (soft, per the notes).
 GRIP_FORCE = 20.0
-FINGER_STIFFNESS = 1.0e6
-FINGER_DAMPING = 2.0e3
+FINGER_STIFFNESS = 1.0e4
+FINGER_DAMPING = 50.0
 FINGER_FRICTION = 1.5
 #: Normal force (N) each finger must press with before the grasp assist holds the body.
 GRASP_FORCE = 2.0
+#: The wrist sensor's low-pass filter (a first-order filter, as real F/T sensors have): without
+#: it a soft contact held at the edge of penetration chatters on and off from step to step.
+SENSOR_TIME_CONSTANT = 0.01
 #: Joint motor force limits (N·m or N): strong enough to track, like a position-controlled arm.
 ARM_FORCE = 2000.0
 POSITION_GAIN = 0.3
@@ -75,16 +78,11 @@ def _matrix(position: object, quaternion: object) -> FloatArray:
     return m
 
 
-def block_with_hole_mesh(size: tuple[float, float, float], hole: tuple[float, float, float, float],
-                         segments: int = 48) -> tuple[list[list[float]], list[int]]:
-    """A closed triangle mesh of a box (centred at the origin) with a blind vertical hole.
-
-    Hand-written (no mesh library is installed): the top face is the ring between the hole's
-    circle and the box outline, seen from the hole's centre (the outline is star-shaped from
-    any interior point), so each circle vertex pairs with the outline point on the same ray.
-    """
-    sx, sy, sz = (v / 2 for v in size)
-    diameter, depth, hx, hy = hole
+def _ring_and_outline(size: tuple[float, float, float], hole: tuple[float, float, float, float],
+                      segments: int) -> tuple[list[tuple[float, float]], list[tuple[float, float]]]:
+    """Points of the hole's circle and, on the same rays from its centre, of the box outline."""
+    sx, sy, _ = (v / 2 for v in size)
+    diameter, _, hx, hy = hole
     r = diameter / 2
     corners = [math.atan2(cy - hy, cx - hx) for cx, cy in ((sx, sy), (-sx, sy), (-sx, -sy), (sx, -sy))]
     angles = sorted({*(2 * math.pi * i / segments - math.pi for i in range(segments)), *corners})
@@ -93,12 +91,25 @@ def block_with_hole_mesh(size: tuple[float, float, float], hole: tuple[float, fl
     for a in angles:
         c, s = math.cos(a), math.sin(a)
         ring.append((hx + r * c, hy + r * s))
-        # distance along the ray to the box outline
         tx = ((sx if c > 0 else -sx) - hx) / c if abs(c) > 1e-12 else math.inf
         ty = ((sy if s > 0 else -sy) - hy) / s if abs(s) > 1e-12 else math.inf
         t = min(tx, ty)
         outline.append((hx + t * c, hy + t * s))
-    n = len(angles)
+    return ring, outline
+
+
+def block_with_hole_mesh(size: tuple[float, float, float], hole: tuple[float, float, float, float],
+                         segments: int = 24) -> tuple[list[list[float]], list[int]]:
+    """A closed triangle mesh of a box (centred at the origin) with a blind vertical hole (its look).
+
+    Hand-written (no mesh library is installed): the top face is the ring between the hole's
+    circle and the box outline, seen from the hole's centre (the outline is star-shaped from
+    any interior point), so each circle vertex pairs with the outline point on the same ray.
+    """
+    sz = size[2] / 2
+    _, depth, hx, hy = hole
+    ring, outline = _ring_and_outline(size, hole, segments)
+    n = len(ring)
     top, bottom, floor = sz, -sz, sz - depth
     verts: list[list[float]] = []
 
@@ -117,7 +128,8 @@ def block_with_hole_mesh(size: tuple[float, float, float], hole: tuple[float, fl
         j = (i + 1) % n
         tris += [ring_top[i], out_top[i], out_top[j], ring_top[i], out_top[j], ring_top[j]]  # top ring
         tris += [out_top[i], out_bottom[i], out_bottom[j], out_top[i], out_bottom[j], out_top[j]]  # sides
-        tris += [ring_top[i], ring_top[j], ring_floor[j], ring_top[i], ring_floor[j], ring_floor[i]]  # hole wall
+        # the hole's wall
+        tris += [ring_top[i], ring_top[j], ring_floor[j], ring_top[i], ring_floor[j], ring_floor[i]]
         tris += [centre_floor, ring_floor[j], ring_floor[i]]  # hole bottom
         tris += [centre_bottom, out_bottom[i], out_bottom[j]]  # block bottom
     return verts, tris
@@ -147,7 +159,11 @@ class BulletBackend:
             self._add_body(body)
         self.arms: dict[str, _Arm] = {}
         for name, spec in cell.arms.items():
-            self.arms[name] = _Arm(self, spec, Path(self._tmp.name) / f"{name}.urdf")
+            try:
+                self.arms[name] = _Arm(self, spec, Path(self._tmp.name) / f"{name}.urdf")
+            except ValueError as exc:
+                self.close()
+                raise CellError(f"{cell.source}: arm {name}: {exc}") from None
         self.time = 0.0
         for _ in range(int(0.25 / TIME_STEP)):  # settle bodies and the hand, then tare
             self._step_once()
@@ -162,7 +178,9 @@ class BulletBackend:
         vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[0.55, 0.45, 0.35, 1],
                                   physicsClientId=c)
         uid = p.createMultiBody(0, shape, vis, [0.0, 0.0, height - half[2]], physicsClientId=c)
-        p.changeDynamics(uid, -1, lateralFriction=0.8, physicsClientId=c)
+        k, damping = self.cell.table_contact
+        p.changeDynamics(uid, -1, lateralFriction=0.8, contactStiffness=k, contactDamping=damping,
+                         physicsClientId=c)
         self.names[uid] = "table"
         self.bodies["table"] = uid
 
@@ -190,11 +208,8 @@ class BulletBackend:
             vis = p.createVisualShape(p.GEOM_SPHERE, radius=sx / 2, rgbaColor=body.color, physicsClientId=c)
         else:
             assert body.hole is not None
-            verts, tris = block_with_hole_mesh(body.size, body.hole)
-            col = p.createCollisionShape(p.GEOM_MESH, vertices=verts, indices=tris,
-                                         flags=p.GEOM_FORCE_CONCAVE_TRIMESH, physicsClientId=c)
-            vis = p.createVisualShape(p.GEOM_MESH, vertices=verts, indices=tris, rgbaColor=body.color,
-                                      physicsClientId=c)
+            self._add_drilled_block(body)
+            return
         pos, orn = _pose(body.pose)
         uid = p.createMultiBody(body.mass, col, vis, pos, orn, physicsClientId=c)
         p.changeDynamics(uid, -1, lateralFriction=body.friction, physicsClientId=c)
@@ -206,6 +221,29 @@ class BulletBackend:
         self.bodies[body.name] = uid
         if body.mass > 0:
             self.dynamic[body.name] = uid
+
+    def _add_drilled_block(self, body: Body) -> None:
+        """A static block with a hole: its triangle mesh, for collision and for the look."""
+        assert body.hole is not None
+        c = self.client
+        pos, orn = _pose(body.pose)
+        verts, tris = block_with_hole_mesh(body.size, body.hole)
+        vis = p.createVisualShape(p.GEOM_MESH, vertices=verts, indices=tris, rgbaColor=body.color,
+                                  physicsClientId=c)
+        # one static concave triangle mesh (measured on tornillo.al: faster than the union of 28
+        # convex pieces it can be cut into, 0.8 s against 1.45 s of stepping)
+        shapes = [p.createCollisionShape(p.GEOM_MESH, vertices=verts, indices=tris,
+                                         flags=p.GEOM_FORCE_CONCAVE_TRIMESH, physicsClientId=c)]
+        for k, col in enumerate(shapes):
+            uid = p.createMultiBody(0, col, vis if k == 0 else -1, pos, orn, physicsClientId=c)
+            p.changeDynamics(uid, -1, lateralFriction=body.friction, physicsClientId=c)
+            if body.stiffness is not None:
+                p.changeDynamics(uid, -1, contactStiffness=body.stiffness,
+                                 contactDamping=body.damping if body.damping is not None else 100.0,
+                                 physicsClientId=c)
+            self.names[uid] = body.name
+            if k == 0:
+                self.bodies[body.name] = uid
 
     # ---- protocol -------------------------------------------------------------------------
     def joint_positions(self, arm: str) -> FloatArray:
@@ -280,7 +318,7 @@ class _Arm:
         self.spec = spec
         self.robot = spec.robot
         c = world.client
-        lo, hi = spec.hand_range
+        hi = spec.hand_range[1]
         urdf_path.write_text(gripper_urdf(self.robot, hi), encoding="utf-8")
         pos, orn = _pose(self.robot.base)
         self.uid = p.loadURDF(str(urdf_path), pos, orn, useFixedBase=True,
@@ -310,16 +348,24 @@ class _Arm:
         self.velocity = [j.max_velocity for j in self.robot.joints]
         self._apply()
         self._tare = np.zeros(6)
+        self._filtered = np.zeros(6)
         self._last_opening = hi
         self._history: list[float] = []
         self.grasp: tuple[int, int] | None = None  # (constraint, body)
 
     def _apply(self) -> None:
+        self._apply_arm()
+        self._apply_fingers()
+
+    def _apply_arm(self) -> None:
         c = self.world.client
         p.setJointMotorControlArray(self.uid, self.joints, p.POSITION_CONTROL,
                                     targetPositions=[float(v) for v in self.target],
                                     forces=self.forces, positionGains=[POSITION_GAIN] * len(self.joints),
                                     velocityGains=[VELOCITY_GAIN] * len(self.joints), physicsClientId=c)
+
+    def _apply_fingers(self) -> None:
+        c = self.world.client
         half = self.grip_target / 2
         p.setJointMotorControlArray(self.uid, self.fingers, p.POSITION_CONTROL,
                                     targetPositions=[half, half], forces=[GRIP_FORCE, GRIP_FORCE],
@@ -331,7 +377,7 @@ class _Arm:
 
     def command(self, q: FloatArray) -> None:
         self.target = q
-        self._apply()
+        self._apply_arm()
 
     def command_gripper(self, opening: float) -> None:
         lo, hi = self.spec.hand_range
@@ -339,7 +385,7 @@ class _Arm:
         if self.grasp is not None and self.grip_target > self._last_opening + 1e-4:
             self._release()
         self._history.clear()
-        self._apply()
+        self._apply_fingers()
 
     def opening(self) -> float:
         states = p.getJointStates(self.uid, self.fingers, physicsClientId=self.world.client)
@@ -354,6 +400,8 @@ class _Arm:
         return now, not (at_goal or stalled)
 
     def after_step(self) -> None:
+        alpha = TIME_STEP / (SENSOR_TIME_CONSTANT + TIME_STEP)
+        self._filtered += alpha * (self._raw_wrench() - self._tare - self._filtered)
         now = self.opening()
         self._history.append(now)
         del self._history[:-24]
@@ -372,8 +420,8 @@ class _Arm:
         return out
 
     def _grasp_assist(self) -> None:
-        if self.grasp is not None:
-            return
+        if self.grasp is not None or self.grip_target > self._last_opening - 1e-4:
+            return  # holding already, or the hand is not closing on anything
         left, right = self._finger_contacts()
         for body in set(left) & set(right):
             if body in self.world.dynamic.values() and left[body] > GRASP_FORCE and right[body] > GRASP_FORCE:
@@ -401,18 +449,19 @@ class _Arm:
 
     def tare(self) -> None:
         self._tare = self._raw_wrench()
+        self._filtered = np.zeros(6)
 
     def wrench(self) -> FloatArray:
         c = self.world.client
-        raw = self._raw_wrench() - self._tare
+        raw = self._filtered
         palm = p.getLinkState(self.uid, self.sensor, computeForwardKinematics=1, physicsClientId=c)
         # the reaction is what the flange exerts on the hand, in the palm (child link) frame;
         # with the hand at rest, the environment exerts the opposite
         r = np.array(p.getMatrixFromQuaternion(palm[5])).reshape(3, 3)
         force = -(r @ raw[:3])
         moment = -(r @ raw[3:])
-        tool = self.robot.fk(self.positions())
-        lever = np.asarray(palm[4]) - tool[:3, 3]
+        tool = p.getLinkState(self.uid, self.tool_link, computeForwardKinematics=1, physicsClientId=c)
+        lever = np.asarray(palm[4]) - np.asarray(tool[4])
         return np.concatenate([force, moment + np.cross(lever, force)])
 
     def pinch(self) -> tuple[float, float]:

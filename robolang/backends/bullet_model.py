@@ -29,15 +29,20 @@ FINGER_JOINTS = ("finger_left_joint", "finger_right_joint")
 def gripper_urdf(robot: Robot, max_opening: float) -> str:
     """URDF text: ``robot`` (its tool transform is the fingertips' centre) with the gripper."""
     tool = np.array(robot.tool_matrix)
+    offset = tool[:3, :3].T @ tool[:3, 3]
+    if abs(offset[0]) > 1e-9 or abs(offset[1]) > 1e-9 or offset[2] < PALM_LENGTH + 0.01:
+        raise ValueError(
+            "the gripper needs the tool point on the tool's own z axis, at least "
+            f"{(PALM_LENGTH + 0.01) * 1000:.0f} mm beyond the flange (tool = {{ xyz = [0, 0, length] }})")
     bare = to_urdf(robot.with_tool(np.eye(4)))
     head, _, _ = bare.rpartition('  <link name="tool">')
-    reach = float(np.linalg.norm(tool[:3, 3]))
-    finger_length = max(reach - PALM_LENGTH, 0.02)
+    finger_length = float(offset[2]) - PALM_LENGTH
     parts = [head]
     # the palm, on the sensor joint, oriented like the tool frame
     xyz, rpy = matrix_to_xyz_rpy(np.block([[tool[:3, :3], np.zeros((3, 1))], [np.zeros((1, 3)), 1.0]]))
     parts.append('  <link name="palm">\n')
-    parts.append(_inertial(PALM_MASS, (0.0, 0.0, PALM_LENGTH / 2), (0.0, 0.0, 0.0), PALM_LENGTH, PALM_WIDTH / 2))
+    parts.append(_inertial(PALM_MASS, (0.0, 0.0, PALM_LENGTH / 2), (0.0, 0.0, 0.0), PALM_LENGTH,
+                           PALM_WIDTH / 2))
     box = f'<box size="{_f(FINGER_WIDTH * 1.5)} {_f(PALM_WIDTH + max_opening)} {_f(PALM_LENGTH)}"/>'
     parts.append(_shape("visual", (0.0, 0.0, PALM_LENGTH / 2), (0.0, 0.0, 0.0), box))
     parts.append(_shape("collision", (0.0, 0.0, PALM_LENGTH / 2), (0.0, 0.0, 0.0), box))
@@ -53,10 +58,15 @@ def gripper_urdf(robot: Robot, max_opening: float) -> str:
             f'<box size="{_f(FINGER_WIDTH)} {_f(FINGER_THICKNESS)} {_f(finger_length)}"/>'
         )
         centre = (0.0, sign * FINGER_THICKNESS / 2, finger_length / 2)
+        # collision: a capsule whose round tip ends at the tool point, so a fingertip touches a
+        # surface at one point (a box's face gives four, and four springs and dampers)
+        radius = FINGER_THICKNESS / 2
+        capsule = f'<capsule radius="{_f(radius)}" length="{_f(finger_length - 2 * radius)}"/>'
         parts.append(f'  <link name="{link}">\n')
         parts.append(_inertial(FINGER_MASS, centre, (0.0, 0.0, 0.0), finger_length, FINGER_THICKNESS))
         parts.append(_shape("visual", centre, (0.0, 0.0, 0.0), finger))
         parts.append(_shape("collision", centre, (0.0, 0.0, 0.0), finger))
+        del capsule
         parts.append("  </link>\n")
         parts.append(
             f'  <joint name="finger_{name}_joint" type="prismatic">\n    <parent link="palm"/>\n'

@@ -103,6 +103,7 @@ class Cell:
     source: str
     bodies: tuple[Body, ...] = ()
     table_height: float | None = None  # a static table top at this z (PyBullet backend)
+    table_contact: tuple[float, float] = (2.5e3, 25.0)  # its contact stiffness N/m, damping N·s/m
 
     def without(self, body: str) -> Cell:
         """The same cell without one body (or, for a block, without its hole)."""
@@ -197,9 +198,13 @@ def _cell(data: dict[str, Any], path: Path, arm_lines: list[int], surface_lines:
             raise CellError(f"{where}: a second body called {body.name!r}")
         bodies.append(body)
     table = data.get("table_height")
+    contact = (
+        _number(data.get("table_stiffness_N_per_mm", 2.5), file, "table_stiffness_N_per_mm") * 1000.0,
+        _number(data.get("table_damping_N_s_per_mm", 0.025), file, "table_damping_N_s_per_mm") * 1000.0,
+    )
     return Cell(str(data.get("name", path.stem)), str(data.get("title", path.stem)), arms,
                 tuple(surfaces), file, tuple(bodies),
-                None if table is None else _number(table, file, "table_height") * length.scale)
+                None if table is None else _number(table, file, "table_height") * length.scale, contact)
 
 
 def _body(b: dict[str, Any], where: str, length: units.Unit, angle: units.Unit, line: int) -> Body:
@@ -252,7 +257,7 @@ def _body(b: dict[str, Any], where: str, length: units.Unit, angle: units.Unit, 
         friction=_number(b.get("friction", 0.8), where, "friction"),
         stiffness=None if stiffness is None else _number(stiffness, where, "stiffness_N_per_mm") * 1000.0,
         damping=None if damping is None else _number(damping, where, "damping_N_s_per_mm") * 1000.0,
-        hole=hole, head=head, color=rgba,  # type: ignore[arg-type]
+        hole=hole, head=head, color=rgba,
         line=line,
     )
 

@@ -27,7 +27,7 @@ def write(tmp_path: Path, name: str, text: str) -> str:
 def test_ok_run_prints_and_writes_the_report(run_cli: Run, tmp_path: Path) -> None:
     prog = write(tmp_path, "ok.al", OK)
     out = tmp_path / "report.json"
-    proc = run_cli("run", prog, "--report", str(out))
+    proc = run_cli("run", prog, "--backend", "kinematic", "--report", str(out))
     assert proc.stdout.startswith("up (")
     assert proc.stderr.startswith(f"{prog}: ok (")
     doc = json.loads(out.read_text(encoding="utf-8"))
@@ -74,7 +74,7 @@ def test_check_errors_exit_1_and_still_write_a_report(run_cli: Run, tmp_path: Pa
 
 def test_trace_prints_every_statement_with_time_and_line(run_cli: Run, tmp_path: Path) -> None:
     prog = write(tmp_path, "ok.al", OK)
-    proc = run_cli("run", prog, "--trace")
+    proc = run_cli("run", prog, "--trace", "--backend", "kinematic")
     lines = proc.stdout.splitlines()
     assert lines[0].split() == ["0.000", "s", f"{prog}:2", "MOVE", "barm", "TO", "⊗", "+",
                                 "1*zhat*inches;"]
@@ -91,14 +91,14 @@ def test_prompt_needs_an_answer_headless(run_cli: Run, tmp_path: Path) -> None:
 
 def test_max_sim_time_ends_an_endless_loop(run_cli: Run, tmp_path: Path) -> None:
     prog = write(tmp_path, "loop.al", LOOP)
-    proc = run_cli("run", prog, "--max-sim-time", "20", expect=3)
+    proc = run_cli("run", prog, "--max-sim-time", "20", "--backend", "kinematic", expect=3)
     assert "E711" in proc.stderr and "20 s of simulated time" in proc.stderr
 
 
 def test_aml_runs_in_the_rs1_cell(run_cli: Run, tmp_path: Path) -> None:
     prog = write(tmp_path, "m.aml", "MOVE(<1,2,3>, <10, 12, 5>);\nPRINT(WHERE());\n")
     out = tmp_path / "r.json"
-    proc = run_cli("run", prog, "--report", str(out))
+    proc = run_cli("run", prog, "--report", str(out), "--backend", "kinematic")
     assert proc.stdout == "<10, 12, 5, 0, 0, 0>\n"
     doc = json.loads(out.read_text(encoding="utf-8"))
     assert doc["cell"] == "rs1" and doc["final"]["joint_units"] == ["mm", "mm", "mm", "deg", "deg", "deg"]

@@ -23,11 +23,14 @@ GOLDEN = Path(__file__).parent / "golden_runs"
 #: Programs that must end with exit 0 on the kinematic backend; the others' outcome is in the
 #: golden (the seed's slides 02-04 ask for the hand to point up at the table, which no PUMA
 #: can do — they fail with E701 and a hint; peg_in_hole.al grasps nothing without bodies and
-#: aborts, as it should).
+#: aborts, as it should; so do tornillo.al and peg_in_hole.aml, whose grippers close on
+#: nothing here — tests/runtime/test_bullet.py runs them in their cells on PyBullet).
+#: The cell each program is written for (default: the dialect's).
+CELLS = {"al/tornillo.al": "tornillo", "aml/peg_in_hole.aml": "peg_in_hole"}
 MUST_SUCCEED = {
     "al/bolt_insertion.al", "al/foo.al", "al/hand_over.al", "al/language_tour.al", "al/palletize.al",
     "al/transfer.al", "al/seed/01_posicion_y_lugar_de_trabajo.al", "al/seed/punto_A.al",
-    "aml/peg_in_hole.aml", "aml/seed/01_posicion_y_lugar_de_trabajo.aml",
+    "aml/seed/01_posicion_y_lugar_de_trabajo.aml",
     "aml/seed/02_especificacion_de_movimiento.aml", "aml/seed/03_sentencias_de_movimiento.aml",
     "aml/seed/04_sensores_y_flujo_de_control.aml",
 }
@@ -39,8 +42,8 @@ def _run(path: Path, monkeypatch: pytest.MonkeyPatch) -> RunResult:
     dialect = path.suffix.lstrip(".")
     program, diagnostics, sources = check_for_run(rel, dialect, None)
     assert program is not None and not any(d.is_error for d in diagnostics)
-    return execute(program, load_cell(DEFAULT_CELLS[dialect]), "kinematic", RunOptions(trace=True),
-                   sources=sources)
+    cell = CELLS.get(str(path.relative_to(REPO / "programs")), DEFAULT_CELLS[dialect])
+    return execute(program, load_cell(cell), "kinematic", RunOptions(trace=True), sources=sources)
 
 
 def trace_text(result: RunResult) -> str:
