@@ -136,3 +136,28 @@ def test_a_bad_cell_file_names_its_line(run_cli: Run, tmp_path: Path) -> None:
     cell = write(tmp_path, "cell.toml", 'name = "x"\n\n[[arm]]\nname = "barm"\nrobot = "pumaXL"\n')
     proc = run_cli("run", prog, "--cell", cell, expect=2)
     assert f"{cell}:3:" in proc.stderr and "unknown robot" in proc.stderr
+
+
+def test_bullet_is_the_default_and_gui_falls_back_to_headless(run_cli: Run, tmp_path: Path) -> None:
+    import os
+
+    prog = write(tmp_path, "ok.al", OK)
+    out = tmp_path / "r.json"
+    env_display = os.environ.pop("DISPLAY", None)
+    try:
+        proc = run_cli("run", prog, "--gui", "--report", str(out))
+    finally:
+        if env_display is not None:
+            os.environ["DISPLAY"] = env_display
+    assert "no display here; running headless" in proc.stderr
+    assert "pybullet build time" not in proc.stdout + proc.stderr
+    doc = json.loads(out.read_text(encoding="utf-8"))
+    assert doc["backend"] == "bullet" and doc["status"] == "ok"
+    # PyBullet tracks the set-points closely: the tool went up one inch
+    assert doc["final"]["tool_frame"][2][3] == pytest.approx(211.22 + 25.4, abs=0.5)
+
+
+def test_without_removes_a_hole(run_cli: Run) -> None:
+    proc = run_cli("run", str(REPO / "programs" / "al" / "tornillo.al"), "--cell", "tornillo",
+                   "--without", "bloque.hole", expect=3)
+    assert "No hay agujero" in proc.stderr

@@ -1,0 +1,160 @@
+"""The PyBullet workcell end to end: the seed's bolt insertion, the AML peg, sensors, grasp, collisions."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from robolang.runtime.executor import RunOptions, RunResult
+from robolang.runtime.run import check_for_run, execute
+from robolang.units import INCH, OUNCE_FORCE
+from robolang.workcell.cell import Cell, load_cell
+from tests.conftest import REPO
+
+TORNILLO = REPO / "programs" / "al" / "tornillo.al"
+PEG = REPO / "programs" / "aml" / "peg_in_hole.aml"
+
+
+def run_file(path: Path, cell: Cell) -> RunResult:
+    dialect = path.suffix.lstrip(".")
+    program, diagnostics, sources = check_for_run(path, dialect, None)
+    assert program is not None and not any(d.is_error for d in diagnostics)
+    return execute(program, cell, "bullet", RunOptions(), sources=sources)
+
+
+def run_text(text: str, cell: str | Cell = "default", tmp_path: Path | None = None) -> RunResult:
+    assert tmp_path is not None
+    path = tmp_path / "prog.al"
+    path.write_text(text, encoding="utf-8")
+    return run_file(path, cell if isinstance(cell, Cell) else load_cell(cell))
+
+
+def prints(result: RunResult) -> list[str]:
+    return [e.text for e in result.events if e.kind == "print"]
+
+
+@pytest.fixture(scope="module")
+def tornillo() -> RunResult:
+    return run_file(TORNILLO, load_cell("tornillo"))
+
+
+def test_the_bolt_ends_in_the_hole(tornillo: RunResult) -> None:
+    assert tornillo.status == "ok" and tornillo.exit_code == 0, tornillo.message
+    bolt = tornillo.objects["tornillo"]
+    hole_axis = np.array([18, 15]) * INCH  # bloque · (0, 2, 3) in, the block turned 90°
+    assert np.linalg.norm(bolt[:2, 3] - hole_axis) < 2e-3
+    # upright, and seated: the shaft's centre 0.5 in above its tip, the tip 1 in down the hole
+    # (the head on the block's top at 3 in), within the 1 mm contact margin
+    assert bolt[2, 2] > math.cos(math.radians(2))
+    tip = bolt[2, 3] - 0.5 * INCH
+    assert abs(tip - 2 * INCH) < 1.5e-3
+
+
+def test_the_insertion_pushes_with_ten_ounces(tornillo: RunResult) -> None:
+    force = float(next(t for t in prints(tornillo) if t.startswith("empujando")).split()[2])
+    assert force == pytest.approx(10 * OUNCE_FORCE, rel=0.10)
+
+
+def test_the_fingers_stop_on_the_head_and_bhand_reads_the_gap(tornillo: RunResult) -> None:
+    gap = float(next(t for t in prints(tornillo) if t.startswith("agarrado")).split()[-2]) / 1000
+    # the head is 0.75 in across; under the 20 N grip the soft finger contacts sink in ~1 mm each
+    assert 0.65 * INCH < gap < 0.75 * INCH
+
+
+def test_without_the_hole_the_seed_s_test_aborts() -> None:
+    r = run_file(TORNILLO, load_cell("tornillo").without("bloque.hole"))
+    assert r.status == "aborted" and r.exit_code == 3 and r.message == "No hay agujero"
+    trip = next(e for e in r.events if e.kind == "monitor")
+    assert trip.line == 37
+
+
+def test_the_same_run_gives_the_same_report() -> None:
+    a = run_file(PEG, load_cell("peg_in_hole"))
+    b = run_file(PEG, load_cell("peg_in_hole"))
+    assert a.events == b.events and a.sim_time == b.sim_time
+    assert np.array_equal(a.arms["barm"]["joints"], b.arms["barm"]["joints"])
+    assert all(np.array_equal(a.objects[k], b.objects[k]) for k in a.objects)
+
+
+def test_the_aml_peg_goes_into_its_hole() -> None:
+    r = run_file(PEG, load_cell("peg_in_hole"))
+    assert r.status == "ok", r.message
+    assert prints(r) == ["peg inserted"]
+    peg = r.objects["peg"]
+    assert np.linalg.norm(peg[:2, 3] - np.array([25, 25]) * INCH) < 2e-3
+    bottom = peg[2, 3] - 0.5 * INCH
+    assert abs(bottom - 0.1 * INCH) < 1.5e-3  # on the bottom of the 0.9 in deep hole
+
+
+def test_the_aml_peg_without_the_hole_aborts() -> None:
+    r = run_file(PEG, load_cell("peg_in_hole").without("bloque.hole"))
+    assert r.status == "aborted" and r.message == "NO HOLE"
+
+
+PRESS = """BEGIN
+  MOVE barm TO FRAME(ROT(xhat, 180*deg), VECTOR(25, 20, 0.5)*inches);
+  MOVE barm TO ⊗ - 1*zhat*inches WITH DURATION = 6*seconds
+       ON FORCE(zhat) > 10*ounces DO BEGIN STOP barm; PRINT(FORCE(zhat)) END;
+  MOVE barm TO ⊗ - 0.5*zhat*inches WITH FORCE(zhat) = -10*ounces WITH DURATION = 3*seconds;
+  PRINT(FORCE(zhat));
+END
+"""
+
+
+def test_guarded_move_trips_with_small_overshoot_and_force_control_holds(tmp_path: Path) -> None:
+    r = run_text(PRESS, tmp_path=tmp_path)
+    assert r.status == "ok", r.message
+    trip, held = (float(t.split()[0]) for t in prints(r))
+    threshold = 10 * OUNCE_FORCE
+    # moving down onto the table the force is positive and trips within 10 % of the threshold
+    assert threshold < trip < 1.10 * threshold
+    # pushing down with 10 oz, the sensor settles at +10 oz
+    assert held == pytest.approx(threshold, rel=0.10)
+
+
+@pytest.mark.parametrize(("low", "high", "trips"), [(-1000, -10, 1), (10, 1000, 0)])
+def test_aml_fz_reads_along_the_tool_axis(tmp_path: Path, low: int, high: int, trips: int) -> None:
+    # the RS-1's hand points down: pressing on the table pushes it up, against the tool's z
+    cell = tmp_path / "slab.toml"
+    cell.write_text((REPO / "programs" / "cells" / "rs1.toml").read_text(encoding="utf-8")
+                    + '\n[[body]]\nname = "slab"\nshape = "box"\nsize = [4, 4, 1]\n'
+                    'at = { xyz = [20, 15, 0.5] }\n', encoding="utf-8")
+    path = tmp_path / "press.aml"
+    path.write_text(f"M = MONITOR(<FZ>, 0, {low}, {high});\nMOVE(<1,2,3>, <20, 15, 1.5>);\nSPEED(0.2);\n"
+                    "DMOVE(3, -0.6, M);\nPRINT(QMONITOR(M));\n", encoding="utf-8")
+    program, _, sources = check_for_run(path, "aml", None)
+    assert program is not None
+    r = execute(program, load_cell(str(cell)), "bullet", RunOptions(), sources=sources)
+    assert r.status == "ok", r.message
+    assert prints(r) == [str(trips)]
+
+
+def test_an_arm_link_hitting_a_body_is_a_collision_error(tmp_path: Path) -> None:
+    # sweep the forearm low across the block: the wrist, not the hand, meets it
+    r = run_text("""BEGIN
+      MOVE barm TO FRAME(ROT(yhat, 90*deg), VECTOR(24, 15, 2)*inches);
+    END
+    """, cell="tornillo", tmp_path=tmp_path)
+    assert r.status == "error" and r.diagnostics[0].code == "E716"
+    assert r.message.startswith("unexpected collision: barm.") and r.message.endswith("touches bloque")
+
+
+def test_a_grasped_bolt_stays_in_the_hand_through_a_fast_move(tmp_path: Path) -> None:
+    r = run_text("""BEGIN
+      FRAME grasp;
+      grasp ← FRAME(ROT(xhat, 180*deg), VECTOR(25, 20, 1.1)*inches);
+      OPEN bhand TO 1.5*inches;
+      MOVE barm TO grasp WITH APPROACH = 3*zhat*inches WITH DURATION = 3*seconds;
+      CLOSE bhand TO 0.25*inches;
+      MOVE barm TO grasp + 6*zhat*inches;
+      MOVE barm TO FRAME(ROT(xhat, 180*deg), VECTOR(30, 18, 8)*inches);
+    END
+    """, cell="tornillo", tmp_path=tmp_path)
+    assert r.status == "ok", r.message
+    tool = np.asarray(r.arms["barm"]["tool_frame"])
+    bolt = r.objects["tornillo"]
+    # held where it was grasped: the shaft's centre 0.6 in below the fingertips
+    np.testing.assert_allclose(bolt[:3, 3], tool[:3, 3] - np.array([0, 0, 0.6 * INCH]), atol=1.5e-3)
