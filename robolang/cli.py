@@ -391,7 +391,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
                 "final": None, "arms": {}, "objects": {}, "events": [], "diagnostics": diagnostics}
 
     try:
-        program, diagnostics, sources = check_for_run(path, dialect, args.robot)
+        program, diagnostics, sources = check_for_run(path, dialect, args.robot, cell)
     except FileNotFoundError:
         raise UsageError(f"cannot read {args.file}: no such file") from None
     except UnicodeDecodeError as exc:

@@ -25,8 +25,9 @@ class Checked:
         return self.program is not None and not any(d.is_error for d in self.diagnostics)
 
 
-def check_source(source: SourceFile, strict: bool = False, allow_outside: bool = False) -> Checked:
-    """Parse, load REQUIREs and check one AL program."""
+def check_source(source: SourceFile, strict: bool = False, allow_outside: bool = False,
+                 frames: tuple[str, ...] = ()) -> Checked:
+    """Parse, load REQUIREs and check one AL program; ``frames``: the workcell's named frames."""
     from robolang.al.check import check_program
     from robolang.al.loader import load
 
@@ -35,7 +36,8 @@ def check_source(source: SourceFile, strict: bool = False, allow_outside: bool =
             loaded = load(source, allow_outside=allow_outside)
             if loaded.program is None or any(d.is_error for d in loaded.diagnostics):
                 return Checked(None, by_position(loaded.diagnostics), loaded.sources)
-            result = check_program(loaded.program, tuple(loaded.sources), strict, loaded.diagnostics)
+            result = check_program(loaded.program, tuple(loaded.sources), strict, loaded.diagnostics,
+                                   frames)
             return Checked(result.program, by_position(result.diagnostics), loaded.sources)
     except TooDeep:
         return Checked(None, (too_deep(source),), {source.name: source})
@@ -46,6 +48,7 @@ def check_text(text: str, name: str = "<input>", strict: bool = False) -> Checke
     return check_source(SourceFile(name, text), strict)
 
 
-def check_file(path: Path, strict: bool = False, allow_outside: bool = False) -> Checked:
+def check_file(path: Path, strict: bool = False, allow_outside: bool = False,
+               frames: tuple[str, ...] = ()) -> Checked:
     """Check an AL file; raises OSError/UnicodeDecodeError if it cannot be read."""
-    return check_source(SourceFile.read(path), strict, allow_outside)
+    return check_source(SourceFile.read(path), strict, allow_outside, frames)

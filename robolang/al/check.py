@@ -214,10 +214,11 @@ _UNIT_HINT = "multiply by a unit, e.g. 2*inches, 90*deg, 3*seconds, 10*ounces"
 class Checker(Reporter):
     """Checks one program (see the module doc); use :func:`check_program`."""
 
-    def __init__(self, strict: bool = False) -> None:
+    def __init__(self, strict: bool = False, predeclared: Iterable[str] = ()) -> None:
         self.strict = strict
         super().__init__()
         self._uids = itertools.count(1)
+        self._predeclared = tuple(predeclared)
         self.scopes: list[Scope] = [self._prelude()]
         self.procedures: list[ir.Procedure] = []
         self.proc_stack: list[ProcSym] = []
@@ -243,6 +244,8 @@ class Checker(Reporter):
             scope.names[key] = DeviceSym(info)
         for key, ty in VARIABLES.items():
             scope.names[key] = VarSym(key.upper(), next(self._uids), ty, Span("<prelude>", 0, 0, 0, 0))
+        for name in self._predeclared:  # the workcell's named frames: FRAME variables set by the cell
+            scope.names[name.lower()] = VarSym(name, next(self._uids), t.FRAME, Span("<cell>", 0, 0, 0, 0))
         return scope
 
     def lookup(self, key: str) -> Symbol | None:
@@ -2146,8 +2149,12 @@ def check_program(
     files: Sequence[str] = (),
     strict: bool = False,
     diagnostics: Iterable[Diagnostic] = (),
+    predeclared: Iterable[str] = (),
 ) -> CheckResult:
-    """Check a (loaded) program; earlier diagnostics (syntax warnings) are kept in front."""
-    checker = Checker(strict)
+    """Check a (loaded) program; earlier diagnostics (syntax warnings) are kept in front.
+
+    ``predeclared`` names FRAME variables the workcell provides (its named frames).
+    """
+    checker = Checker(strict, predeclared)
     checker.diagnostics.extend(diagnostics)
     return checker.check(program, files)

@@ -13,8 +13,9 @@ from robolang.source import SourceFile
 DEFAULT_ROBOT = "rs1"
 
 
-def check_source(source: SourceFile, robot: str = DEFAULT_ROBOT, strict: bool = False) -> Checked:
-    """Parse and check one AML program for ``robot``."""
+def check_source(source: SourceFile, robot: str = DEFAULT_ROBOT, strict: bool = False,
+                 frames: tuple[str, ...] = ()) -> Checked:
+    """Parse and check one AML program for ``robot``; ``frames``: the workcell's named frames."""
     from robolang.aml.check import check_program
     from robolang.aml.parser import parse_tree
     from robolang.aml.transform import to_program
@@ -25,7 +26,7 @@ def check_source(source: SourceFile, robot: str = DEFAULT_ROBOT, strict: bool = 
                 program = to_program(parse_tree(source), source)
             except RobolangError as exc:
                 return Checked(None, exc.diagnostics, {source.name: source})
-            result = check_program(program, robot, (source.name,), strict)
+            result = check_program(program, robot, (source.name,), strict, frames)
             return Checked(result.program, by_position(result.diagnostics), {source.name: source})
     except TooDeep:
         return Checked(None, (too_deep(source),), {source.name: source})
@@ -36,6 +37,7 @@ def check_text(text: str, name: str = "<input>", robot: str = DEFAULT_ROBOT, str
     return check_source(SourceFile(name, text), robot, strict)
 
 
-def check_file(path: Path, robot: str = DEFAULT_ROBOT, strict: bool = False) -> Checked:
+def check_file(path: Path, robot: str = DEFAULT_ROBOT, strict: bool = False,
+               frames: tuple[str, ...] = ()) -> Checked:
     """Check an AML file; raises OSError/UnicodeDecodeError if it cannot be read."""
-    return check_source(SourceFile.read(path), robot, strict)
+    return check_source(SourceFile.read(path), robot, strict, frames)

@@ -94,12 +94,15 @@ def _arm(span: Span) -> ir.Device:
 class AmlChecker(Reporter):
     """Checks one AML program against one robot (see the module doc)."""
 
-    def __init__(self, joints: JointInfo, strict: bool = False) -> None:
+    def __init__(self, joints: JointInfo, strict: bool = False, predeclared: Sequence[str] = ()) -> None:
         self.info = joints
         self.strict = strict
         super().__init__()
         self._uids = itertools.count(1)
         self.globals = Scope("program")
+        for name in predeclared:  # the workcell's named frames, set by the cell
+            self.globals.names[name.lower()] = VarSym(
+                name, next(self._uids), t.FRAME, Span("<cell>", 0, 0, 0, 0))
         self.locals: list[Scope] = []
         self.subrs: dict[str, SubrSym] = {}
         self.procedures: list[ir.Procedure] = []
@@ -777,7 +780,8 @@ class AmlChecker(Reporter):
 
 
 def check_program(
-    program: n.Program, robot: str, files: Sequence[str] = (), strict: bool = False
+    program: n.Program, robot: str, files: Sequence[str] = (), strict: bool = False,
+    predeclared: Sequence[str] = (),
 ) -> AmlCheckResult:
-    """Check a parsed AML program for ``robot`` (a model name of the robot library)."""
-    return AmlChecker(JointInfo.of(robot), strict).check(program, files)
+    """Check a parsed AML program for ``robot``; ``predeclared``: the workcell's named frames."""
+    return AmlChecker(JointInfo.of(robot), strict, predeclared).check(program, files)

@@ -795,6 +795,10 @@ class Executor:
         if v is _MISSING or v is None:
             if slot.name.upper() == "SPEED_FACTOR":
                 return 1.0
+            if slot.store is self.globals and slot.name.lower() in self.cell.frames:
+                frame = self.cell.frames[slot.name.lower()].copy()  # a named frame of the cell
+                slot.store[slot.uid] = frame
+                return frame
             raise RuntimeFailure(
                 "E706", f"'{slot.name}' has no value yet", span, hint=f"assign it first: {slot.name} ← …"
             )

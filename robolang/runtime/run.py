@@ -83,23 +83,26 @@ def run_file(
     lang = dialect or p.suffix.lower().lstrip(".")
     if lang not in ("al", "aml"):
         raise ValueError(f"{p}: cannot tell the language from the extension; pass dialect='al' or 'aml'")
-    program, diagnostics, sources = check_for_run(p, lang, None)
+    the_cell = cell if isinstance(cell, Cell) else load_cell(cell or DEFAULT_CELLS[lang])
+    program, diagnostics, sources = check_for_run(p, lang, None, the_cell)
     if program is None or any(d.is_error for d in diagnostics):
         raise ProgramErrors(diagnostics, sources)
-    the_cell = cell if isinstance(cell, Cell) else load_cell(cell or DEFAULT_CELLS[lang])
     return execute(program, the_cell, backend, options, None, sources)
 
 
 def check_for_run(
-    path: Path, dialect: str, robot: str | None
+    path: Path, dialect: str, robot: str | None, cell: Cell | None = None
 ) -> tuple[ir.Program | None, tuple[Diagnostic, ...], dict[str, SourceFile]]:
-    """Check a file as ``run`` does (AML against ``robot``)."""
+    """Check a file as ``run`` does: AML against ``robot``, the cell's named frames predeclared."""
+    frames = tuple(cell.frames) if cell is not None else ()
     if dialect == "aml":
         from robolang import aml
 
-        checked = aml.check_file(path, robot=robot or aml.DEFAULT_ROBOT)
+        if robot is None and cell is not None:
+            robot = next(iter(cell.arms.values())).robot.name
+        checked = aml.check_file(path, robot=robot or aml.DEFAULT_ROBOT, frames=frames)
         return checked.program, checked.diagnostics, checked.sources
     from robolang.al import check_file
 
-    al_checked = check_file(path)
+    al_checked = check_file(path, frames=frames)
     return al_checked.program, al_checked.diagnostics, al_checked.sources

@@ -13,7 +13,7 @@ from __future__ import annotations
 import re
 import tomllib
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -104,6 +104,7 @@ class Cell:
     bodies: tuple[Body, ...] = ()
     table_height: float | None = None  # a static table top at this z (PyBullet backend)
     table_contact: tuple[float, float] = (2.5e3, 25.0)  # its contact stiffness N/m, damping N·s/m
+    frames: Mapping[str, FloatArray] = field(default_factory=dict)  # named frames → predeclared FRAMEs
 
     def without(self, body: str) -> Cell:
         """The same cell without one body (or, for a block, without its hole)."""
@@ -202,9 +203,21 @@ def _cell(data: dict[str, Any], path: Path, arm_lines: list[int], surface_lines:
         _number(data.get("table_stiffness_N_per_mm", 2.5), file, "table_stiffness_N_per_mm") * 1000.0,
         _number(data.get("table_damping_N_s_per_mm", 0.025), file, "table_damping_N_s_per_mm") * 1000.0,
     )
+    frames: dict[str, FloatArray] = {}
+    raw_frames = data.get("frames", {})
+    if not isinstance(raw_frames, dict):
+        raise CellError(f"{file}: [frames] is a table of name = {{ xyz = …, rotations = … }}")
+    for fname, spec in raw_frames.items():
+        if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", fname):
+            raise CellError(f"{file}: frame name {fname!r} is not a program name")
+        try:
+            frames[fname.lower()] = placement(spec, length, angle, file, f"frames.{fname}")
+        except RobotModelError as exc:
+            raise CellError(str(exc)) from None
     return Cell(str(data.get("name", path.stem)), str(data.get("title", path.stem)), arms,
                 tuple(surfaces), file, tuple(bodies),
-                None if table is None else _number(table, file, "table_height") * length.scale, contact)
+                None if table is None else _number(table, file, "table_height") * length.scale, contact,
+                frames)
 
 
 def _body(b: dict[str, Any], where: str, length: units.Unit, angle: units.Unit, line: int) -> Body:

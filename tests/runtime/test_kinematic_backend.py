@@ -111,3 +111,36 @@ def test_force_frame_in_hand_turns_with_the_hand(tmp_path: Path) -> None:
     assert r.status == "ok", r.message
     force = float(next(e.text for e in r.events if e.kind == "print").split()[0])
     assert force == pytest.approx(10 * OUNCE_FORCE, rel=0.10)
+
+
+def test_a_cell_s_named_frames_are_predeclared_frame_variables(tmp_path: Path) -> None:
+    from robolang.runtime.executor import RunOptions
+    from robolang.runtime.run import check_for_run, execute
+
+    cell = load_cell("tornillo")
+    np.testing.assert_allclose(cell.frames["taladro_bloque"][:3, 3], np.array([18, 15, 3]) * INCH)
+    al = tmp_path / "f.al"
+    al.write_text("BEGIN PRINT(POS(taladro_bloque)); taladro_bloque ← taladro_bloque + 1*Z*pulgadas;"
+                  " PRINT(POS(taladro_bloque)) END\n", encoding="utf-8")
+    program, diagnostics, _ = check_for_run(al, "al", None, cell)
+    assert program is not None and not diagnostics
+    r = execute(program, cell, "kinematic", RunOptions())
+    shown = [e.text for e in r.events if e.kind == "print"]
+    assert shown == ["(457.2, 381, 76.2) mm", "(457.2, 381, 101.6) mm"]
+    # without the cell the name is unknown
+    _, diagnostics, _ = check_for_run(al, "al", None)
+    assert {d.code for d in diagnostics} == {"E202"}
+    aml = tmp_path / "f.aml"
+    aml.write_text("PRINT(DOT(taladro_bloque, <<0, 0, 1>, EULERROT(<0, 0, 0>)>));\n", encoding="utf-8")
+    program, diagnostics, _ = check_for_run(aml, "aml", None, cell)
+    assert program is not None and not diagnostics
+    r = execute(program, cell, "kinematic", RunOptions())
+    assert r.status == "ok" and "(457.2, 381, 101.6) mm" in r.events[0].text
+
+
+def test_bad_frames_table(tmp_path: Path) -> None:
+    path = tmp_path / "c.toml"
+    path.write_text('[[arm]]\nname = "barm"\nrobot = "puma560"\n[frames]\n"2nd" = { xyz = [0, 0, 0] }\n',
+                    encoding="utf-8")
+    with pytest.raises(CellError, match="is not a program name"):
+        load_cell_file(path)
