@@ -126,9 +126,12 @@ def test_toml_blocks_are_valid_robot_models(page: str, line: int, block: str,
 
     path = tmp_path / "model.toml"
     path.write_text(block, encoding="utf-8")
-    if page == "simulation.md":  # the workcell format
+    if page == "simulation.md":  # the workcell format; its mesh files are made up here
+        for name in re.findall(r'file = "([^"]+\.obj)"', block):
+            (tmp_path / name).write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\nf 1 3 4\n"
+                                         "f 2 3 4\n", encoding="utf-8")
         cell = load_cell_file(path)
-        assert cell.arms
+        assert cell.arms and cell.bodies and cell.frames
         return
     arm = robolang.robot(str(path))
     assert arm.dof >= 1

@@ -203,6 +203,15 @@ class BulletBackend:
             col = p.createCollisionShape(p.GEOM_CYLINDER, radius=sx / 2, height=sz, physicsClientId=c)
             vis = p.createVisualShape(p.GEOM_CYLINDER, radius=sx / 2, length=sz, rgbaColor=body.color,
                                       physicsClientId=c)
+        elif body.shape == "mesh":
+            assert body.mesh is not None
+            scale = [sx, sx, sx]
+            # static meshes may be concave; a moving body collides as its convex hull
+            flags = p.GEOM_FORCE_CONCAVE_TRIMESH if body.mass == 0 and body.concave else 0
+            col = p.createCollisionShape(p.GEOM_MESH, fileName=body.mesh, meshScale=scale, flags=flags,
+                                         physicsClientId=c)
+            vis = p.createVisualShape(p.GEOM_MESH, fileName=body.mesh, meshScale=scale,
+                                      rgbaColor=body.color, physicsClientId=c)
         elif body.shape == "sphere":
             col = p.createCollisionShape(p.GEOM_SPHERE, radius=sx / 2, physicsClientId=c)
             vis = p.createVisualShape(p.GEOM_SPHERE, radius=sx / 2, rgbaColor=body.color, physicsClientId=c)
@@ -261,6 +270,12 @@ class BulletBackend:
     def gripper(self, arm: str) -> tuple[float, bool]:
         """Opening (m) and whether the fingers still move."""
         return self.arms[arm].gripper()
+
+    def finger_positions(self, arm: str) -> tuple[float, float]:
+        """The finger joints' values (each finger's distance from the centre line)."""
+        a = self.arms[arm]
+        left, right = p.getJointStates(a.uid, a.fingers, physicsClientId=self.client)
+        return float(left[0]), float(right[0])
 
     def step(self, dt: float) -> None:
         """Advance by ``dt`` (a whole number of physics steps)."""
@@ -461,8 +476,11 @@ class _Arm:
         force = -(r @ raw[:3])
         moment = -(r @ raw[3:])
         tool = p.getLinkState(self.uid, self.tool_link, computeForwardKinematics=1, physicsClientId=c)
-        lever = np.asarray(palm[4]) - np.asarray(tool[4])
-        return np.concatenate([force, moment + np.cross(lever, force)])
+        lx, ly, lz = (a - b for a, b in zip(palm[4], tool[4], strict=True))
+        fx, fy, fz = force
+        # the moment about the tool point: M_palm + lever × F (written out: np.cross costs ~50 µs)
+        shifted = moment + np.array([ly * fz - lz * fy, lz * fx - lx * fz, lx * fy - ly * fx])
+        return np.concatenate([force, shifted])
 
     def pinch(self) -> tuple[float, float]:
         left, right = self._finger_contacts()

@@ -53,6 +53,10 @@ class KinematicBackend:
         """Opening and whether the fingers are moving."""
         return self._grip[arm], abs(self._grip[arm] - self._grip_target[arm]) > 1e-12
 
+    def finger_positions(self, arm: str) -> tuple[float, float]:
+        """The fingers open symmetrically."""
+        return self._grip[arm] / 2, self._grip[arm] / 2
+
     def step(self, dt: float) -> None:
         """Apply the set-points, move the fingers, recompute the scripted wrench."""
         for arm, q in self._q_next.items():

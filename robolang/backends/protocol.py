@@ -35,6 +35,10 @@ class Backend(Protocol):
         """The finger opening (m) and whether the fingers are still moving."""
         ...
 
+    def finger_positions(self, arm: str) -> tuple[float, float]:
+        """Each finger's distance (m) from the hand's centre line: left (the hand's +y), right."""
+        ...
+
     def step(self, dt: float) -> None:
         """Advance the world by ``dt`` seconds."""
         ...

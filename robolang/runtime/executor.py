@@ -62,6 +62,12 @@ FORCE_ADMITTANCE = 0.004
 FORCE_MAX_SPEED = 0.025
 TORQUE_ADMITTANCE = 0.05
 TORQUE_MAX_SPEED = math.radians(20)
+#: CENTER: the arm moves along the fingers' axis at (left − right pinch) × this (m/s per N), capped.
+CENTER_ADMITTANCE = 0.01
+CENTER_MAX_SPEED = 0.05
+CENTER_GAIN = 10.0  # 1/s: with both fingers touching, the offset closes with a 0.1 s time constant
+CENTER_TOUCH = 0.5  # N: a finger touches
+CENTER_TIMEOUT = 3.0  # s: CENTER gives up centring (and ends) this long after it began
 _DEG = math.pi / 180
 
 
@@ -191,6 +197,18 @@ class _ForceControl:
 
 
 @dataclass(slots=True)
+class _Centering:
+    """CENTER: while the fingers close the arm yields along the fingers' axis to the pinch forces."""
+
+    robot: Robot
+    pose: FloatArray  # the tool pose CENTER started at
+    q: FloatArray
+    offset: float = 0.0
+    settled: bool = False
+    started: float = 0.0
+
+
+@dataclass(slots=True)
 class _Motion:
     arm: str
     traj: Trajectory
@@ -199,6 +217,7 @@ class _Motion:
     monitors: list[_ActiveMonitor]
     guards: list[MonitorValue]
     force: _ForceControl | None = None
+    centering: _Centering | None = None
     stopped: bool = False
     done: bool = False
     limits: Limits | None = None
@@ -343,7 +362,7 @@ class Executor:
     def _watching(self) -> bool:
         if any(m.enabled for m in self.monitors):
             return True
-        if any(m.guards or m.force is not None for m in self.motions):
+        if any(m.guards or m.force is not None or m.centering is not None for m in self.motions):
             return True
         return any(h.guards for h in self.hands_moving.values())
 
@@ -377,11 +396,17 @@ class Executor:
         self._check_guards()
         self._check_monitors()
         for m in list(self.motions):
-            if self.t >= m.end - 1e-9:
+            if m.centering is None and self.t >= m.end - 1e-9:
                 self._finish(m)
         for arm in list(self.hands_moving):
             if not self.backend.gripper(arm)[1]:
                 del self.hands_moving[arm]
+        for m in list(self.motions):
+            if (m.centering is not None and m.arm not in self.hands_moving
+                    and (m.centering.settled or self.t - m.centering.started > CENTER_TIMEOUT)):
+                m.traj = traj_mod.stationary(m.centering.q)  # stay where CENTER brought the arm
+                m.centering = None
+                self._finish(m)
         if self.t > self.options.max_sim_time:
             raise RuntimeFailure(
                 "E711",
@@ -561,7 +586,8 @@ class Executor:
         yield wait
 
     def _s_center(self, s: ir.Center, env: _Env) -> _Gen:
-        # without bodies to centre on (kinematic backend) CENTER closes the hand
+        # close the hand; on a physical backend the arm yields along the fingers' axis meanwhile
+        # (see _center_step); on the exact kinematic one there is nothing to centre on
         spec = (
             self._arm(s.arm.name, s.arm.span).spec
             if s.arm.kind == "arm"
@@ -570,6 +596,20 @@ class Executor:
         self.backend.command_gripper(spec.name, spec.hand_range[0])
         wait = _HandDone(spec.name, [])
         self.hands_moving[spec.name] = wait
+        state = self.arms[spec.name]
+        if not self.backend.exact and state.motion is None:
+            # the arm complies sideways while the fingers close, so both end up touching
+            q = self.backend.joint_positions(spec.name)
+            robot = spec.robot
+            hold = traj_mod.stationary(q)
+            centring = _Centering(robot, robot.fk(q), q, started=self.t)
+            motion = _Motion(spec.name, hold, self.t, s.span, [], [], centering=centring)
+            motion.limits = self._limits(robot, 1.0)
+            state.motion = motion
+            self.motions.append(motion)
+            yield wait
+            yield _MotionDone(motion)  # the arm may still be centring after the fingers stop
+            return
         yield wait
 
     def _s_stop(self, s: ir.Stop, env: _Env) -> _Gen:
@@ -1124,6 +1164,9 @@ class Executor:
     def _stop(self, m: _Motion) -> None:
         if m.stopped or m.done:
             return
+        if m.centering is not None:
+            m.traj = traj_mod.stationary(m.centering.q)
+            m.centering = None
         q, qd, qdd = (
             m.traj.sample(self.t - m.t0)
             if m.force is None
@@ -1161,9 +1204,34 @@ class Executor:
         )
 
     def _setpoint(self, m: _Motion) -> FloatArray:
+        if m.centering is not None:
+            return self._center_step(m)
         if m.force is None:
             return m.traj.position(self.t - m.t0)
         return self._force_step(m)
+
+    def _center_step(self, m: _Motion) -> FloatArray:
+        c = m.centering
+        assert c is not None
+        left, right = self.backend.pinch(m.arm)
+        if left > CENTER_TOUCH and right > CENTER_TOUCH:
+            # both fingers on the body: bring the hand's centre line to the body's, which lies
+            # half the fingers' difference away (the left finger is on the hand's +y side)
+            fl, fr = self.backend.finger_positions(m.arm)
+            rate = (fl - fr) / 2 * CENTER_GAIN
+            c.settled = abs(fl - fr) < 2e-4
+        else:
+            # one finger touching: yield to it, the body is on its side
+            rate = (left - right) * CENTER_ADMITTANCE
+            c.settled = False
+        rate = max(-CENTER_MAX_SPEED, min(CENTER_MAX_SPEED, rate))
+        c.offset += rate * self.dt
+        pose = c.pose.copy()
+        pose[:3, 3] += c.pose[:3, 1] * c.offset
+        result = c.robot.ik(pose, config=c.robot.config_of(c.q), near=c.q)
+        if result.status is IKStatus.OK and result.q is not None:
+            c.q = result.q
+        return c.q
 
     def _subject(
         self, subject: ir.Expr, env: _Env, span: Span

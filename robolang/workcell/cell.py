@@ -64,7 +64,7 @@ class Surface:
 
 
 #: Body shapes a cell can declare.
-SHAPES = ("box", "cylinder", "sphere", "block_with_hole")
+SHAPES = ("box", "cylinder", "sphere", "block_with_hole", "mesh")
 
 
 @dataclass(frozen=True)
@@ -73,9 +73,11 @@ class Body:
 
     ``pose`` is station ← the body's centre (a cylinder's axis is its z). ``size`` is
     (x, y, z) for boxes and blocks, (diameter, diameter, length) for cylinders, (d, d, d) for
-    spheres; a cylinder with a ``head`` (diameter, length) on its top end is a bolt or a peg with
-    a collar. ``hole`` (diameter, depth, x, y) is a vertical hole drilled from the top face of a
-    ``block_with_hole`` at (x, y) of its centre. ``mass`` 0 makes it static. SI units.
+    spheres; a ``mesh`` is an .obj file whose coordinates, in the cell's length unit, are
+    scaled by ``scale`` (``size[0]`` holds the factor to metres); a cylinder with a ``head``
+    (diameter, length) on its top end is a bolt or a peg with a collar. ``hole`` (diameter,
+    depth, x, y) is a vertical hole drilled from the top face of a ``block_with_hole`` at
+    (x, y) of its centre. ``mass`` 0 makes it static. SI units.
     """
 
     name: str
@@ -88,6 +90,8 @@ class Body:
     damping: float | None = None
     hole: tuple[float, float, float, float] | None = None
     head: tuple[float, float] | None = None  # a cylinder's head (diameter, length) on its top: a bolt
+    mesh: str | None = None  # a mesh body's .obj file (its coordinates × size[0] are metres)
+    concave: bool = False  # a static mesh collides as its triangles (True) or its convex hull
     color: tuple[float, float, float, float] = (0.6, 0.6, 0.65, 1.0)
     line: int = 0
 
@@ -194,7 +198,7 @@ def _cell(data: dict[str, Any], path: Path, arm_lines: list[int], surface_lines:
     bodies: list[Body] = []
     for i, b in enumerate(data.get("body", [])):
         where = f"{file}:{body_lines[i]}" if i < len(body_lines) else file
-        body = _body(b, where, length, angle, body_lines[i] if i < len(body_lines) else 0)
+        body = _body(b, where, length, angle, body_lines[i] if i < len(body_lines) else 0, path.parent)
         if any(o.name == body.name for o in bodies):
             raise CellError(f"{where}: a second body called {body.name!r}")
         bodies.append(body)
@@ -220,13 +224,18 @@ def _cell(data: dict[str, Any], path: Path, arm_lines: list[int], surface_lines:
                 frames)
 
 
-def _body(b: dict[str, Any], where: str, length: units.Unit, angle: units.Unit, line: int) -> Body:
-    for key in ("name", "shape", "size"):
+def _body(b: dict[str, Any], where: str, length: units.Unit, angle: units.Unit, line: int,
+          folder: Path) -> Body:
+    for key in ("name", "shape"):
         if key not in b:
             raise CellError(f"{where}: [[body]] needs {key!r}")
     shape = str(b["shape"])
     if shape not in SHAPES:
         raise CellError(f"{where}: shape must be one of {', '.join(SHAPES)}, not {shape!r}")
+    if shape == "mesh":
+        return _mesh_body(b, where, length, angle, line, folder)
+    if "size" not in b:
+        raise CellError(f"{where}: [[body]] needs 'size'")
     size = b["size"]
     want = 3 if shape in ("box", "block_with_hole") else 2 if shape == "cylinder" else 1
     if not isinstance(size, list) or len(size) != want:
@@ -336,6 +345,28 @@ def _surface(s: dict[str, Any], where: str, length: units.Unit) -> Surface:
         reg,
         tuple(holes),
     )
+
+
+def _mesh_body(b: dict[str, Any], where: str, length: units.Unit, angle: units.Unit, line: int,
+               folder: Path) -> Body:
+    if "file" not in b:
+        raise CellError(f"{where}: a mesh body needs file = \"part.obj\" (relative to the cell file)")
+    mesh = (folder / str(b["file"])).resolve()
+    if mesh.suffix.lower() != ".obj" or not mesh.is_file():
+        raise CellError(f"{where}: mesh file {b['file']!r} is not an .obj file next to the cell ({mesh})")
+    scale = _number(b.get("scale", 1.0), where, "scale") * length.scale
+    if scale <= 0:
+        raise CellError(f"{where}: scale must be positive")
+    try:
+        pose = placement(b.get("at"), length, angle, where, "at")
+    except RobotModelError as exc:
+        raise CellError(str(exc)) from None
+    color = b.get("color", [0.6, 0.6, 0.65, 1.0])
+    rgba = (*(float(c) for c in color), *((1.0,) if len(color) == 3 else ()))
+    return Body(str(b["name"]).lower(), "mesh", (scale, scale, scale), pose,
+                mass=_number(b.get("mass", 0.0), where, "mass"),
+                friction=_number(b.get("friction", 0.8), where, "friction"),
+                color=rgba, mesh=str(mesh), concave=bool(b.get("concave", False)), line=line)
 
 
 def station_point(t: FloatArray) -> tuple[float, float, float]:

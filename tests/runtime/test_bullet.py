@@ -158,3 +158,56 @@ def test_a_grasped_bolt_stays_in_the_hand_through_a_fast_move(tmp_path: Path) ->
     bolt = r.objects["tornillo"]
     # held where it was grasped: the shaft's centre 0.6 in below the fingertips
     np.testing.assert_allclose(bolt[:3, 3], tool[:3, 3] - np.array([0, 0, 0.6 * INCH]), atol=1.5e-3)
+
+
+def test_center_brings_the_hand_onto_a_fixed_post(tmp_path: Path) -> None:
+    cell = tmp_path / "post.toml"
+    cell.write_text(
+        'length_unit = "in"\nangle_unit = "deg"\ntable_height = 0\n'
+        '[[arm]]\nname = "barm"\nrobot = "puma560"\nbase = { xyz = [20, 0, 15] }\n'
+        'tool = { xyz = [0, 0, 5] }\n'
+        'start = "ready"\nhand_opening = [0, 2]\nfinger_speed = 2\n'
+        '[[body]]\nname = "post"\nshape = "cylinder"\nsize = [0.75, 2]\nat = { xyz = [25, 20, 1] }\n',
+        encoding="utf-8")
+    program = """BEGIN
+      OPEN bhand TO 1.5*inches;
+      { 0.2 in (5 mm) to the side of the post, along the fingers }
+      MOVE barm TO FRAME(ROT(xhat, 180*deg), VECTOR(25, 20.2, 1.5)*inches)
+           WITH APPROACH = 3*zhat*inches WITH DURATION = 3*seconds;
+      {op} barm;
+    END
+    """
+    centred = run_text(program.replace("{op} barm", "CENTER barm"), load_cell(str(cell)), tmp_path)
+    closed = run_text(program.replace("{op} barm", "CLOSE bhand"), load_cell(str(cell)), tmp_path)
+    assert centred.status == closed.status == "ok"
+    y_centred = np.asarray(centred.arms["barm"]["tool_frame"])[1, 3]
+    y_closed = np.asarray(closed.arms["barm"]["tool_frame"])[1, 3]
+    assert abs(y_closed - 20.2 * INCH) < 0.5e-3  # CLOSE leaves the hand where it was
+    assert abs(y_centred - 20 * INCH) < 1e-3  # CENTER brought it onto the post's axis
+
+
+def test_a_mesh_body_from_an_obj_file_is_felt(tmp_path: Path) -> None:
+    # a 2 in cube as an .obj file, in the cell's inches, standing on the table under the hand
+    corners = [(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (0, 2)]
+    faces = [(1, 3, 4, 2), (5, 6, 8, 7), (1, 2, 6, 5), (3, 7, 8, 4), (1, 5, 7, 3), (2, 4, 8, 6)]
+    (tmp_path / "cube.obj").write_text(
+        "".join(f"v {x} {y} {z}\n" for x, y, z in corners)
+        + "".join("f " + " ".join(map(str, f)) + "\n" for f in faces), encoding="utf-8")
+    (tmp_path / "cell.toml").write_text(
+        'length_unit = "in"\nangle_unit = "deg"\ntable_height = 0\n'
+        '[[arm]]\nname = "barm"\nrobot = "puma560"\nbase = { xyz = [20, 0, 15] }\n'
+        'tool = { xyz = [0, 0, 5] }\n'
+        'start = "ready"\n'
+        '[[body]]\nname = "cube"\nshape = "mesh"\nfile = "cube.obj"\nat = { xyz = [25, 20, 0] }\n',
+        encoding="utf-8")
+    r = run_text("""BEGIN
+      CLOSE bhand;  { the fingertips, not the open fingers' gap, come down on the cube }
+      MOVE barm TO FRAME(ROT(xhat, 180*deg), VECTOR(25, 20, 2.5)*inches);
+      MOVE barm TO ⊗ - 1*zhat*inches WITH DURATION = 6*seconds
+           ON FORCE(zhat) > 10*ounces DO STOP barm;
+      PRINT(ZCOMP(POS(barm)));
+    END
+    """, load_cell(str(tmp_path / "cell.toml")), tmp_path)
+    assert r.status == "ok", r.message
+    z = float(prints(r)[0].split()[0]) / 1000
+    assert abs(z - 2 * INCH) < 1.5e-3  # stopped on the cube's top, not 1 in lower
