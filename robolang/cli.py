@@ -436,7 +436,18 @@ def _cmd_run(args: argparse.Namespace) -> int:
                 gui = args.backend == "bullet"
             else:
                 print("robolang: no display here; running headless", file=sys.stderr)
-        result: RunResult = execute(program, cell, args.backend, options, show, sources, gui=gui)
+        import signal
+
+        from robolang.runtime.errors import Interrupted
+
+        def terminate(signum: int, _frame: object) -> None:
+            raise Interrupted(signum)
+
+        previous = signal.signal(signal.SIGTERM, terminate)
+        try:
+            result: RunResult = execute(program, cell, args.backend, options, show, sources, gui=gui)
+        finally:
+            signal.signal(signal.SIGTERM, previous)
     except CellError as exc:
         write_report(failed_report("error", str(exc), EXIT_USAGE, []))
         raise UsageError(str(exc)) from None
@@ -453,6 +464,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
         print(f"{args.file}: aborted{where}: {result.message} ({summary})", file=sys.stderr)
     elif result.status == "error":
         print(f"{args.file}: run-time error ({summary})", file=sys.stderr)
+    elif result.status == "interrupted":
+        print(f"{args.file}: {result.message} ({summary})", file=sys.stderr)
     else:
         print(f"{args.file}: ok ({summary})", file=sys.stderr)
     return result.exit_code

@@ -45,6 +45,14 @@ class RuntimeFailure(Exception):
         return error(self.code, self.message, self.span, self.hint)
 
 
+class Interrupted(KeyboardInterrupt):
+    """The run was interrupted by a signal (SIGINT raises KeyboardInterrupt, SIGTERM this)."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signum)
+        self.signum = signum
+
+
 class ProgramAborted(Exception):
     """ABORT ran: the program ends with its message (exit code 3)."""
 

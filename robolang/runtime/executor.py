@@ -299,6 +299,11 @@ class Executor:
             diagnostics.append(exc.diagnostic())
             self._event(exc.span, "error", f"error[{exc.code}]: {exc.message}")
             self._brake_all()
+        except KeyboardInterrupt as exc:  # SIGINT, or SIGTERM through the CLI's handler
+            signum = getattr(exc, "signum", 2)
+            status, message, code = "interrupted", f"interrupted by signal {signum}", 128 + signum
+            self._event(self._current_span(), "error", message)
+            self._brake_all()
         arms = {}
         for name, state in self.arms.items():
             robot = state.spec.robot
@@ -1228,7 +1233,7 @@ class Executor:
         c.offset += rate * self.dt
         pose = c.pose.copy()
         pose[:3, 3] += c.pose[:3, 1] * c.offset
-        result = c.robot.ik(pose, config=c.robot.config_of(c.q), near=c.q)
+        result = c.robot.ik(pose, near=c.q)
         if result.status is IKStatus.OK and result.q is not None:
             c.q = result.q
         return c.q
@@ -1520,9 +1525,10 @@ class Executor:
         for s in mv.stiffness:
             stiffness.append(float((yield from self._evg(s, env))))
         q0 = nominal.start
-        return _ForceControl(
+        control = _ForceControl(
             robot, nominal, robot.fk(q0), axes, tuple(stiffness), [0.0] * len(axes), q0.copy()
         )
+        return control
 
     def _axis_fn(self, local: FloatArray, arm: str | None) -> Callable[[], FloatArray]:
         """The world direction of a force axis: fixed (IN WORLD) or turning with the hand (IN HAND)."""
@@ -1554,7 +1560,7 @@ class Executor:
             if k > 0:
                 p[i] += w[i] / k
         try:
-            result = fc.robot.ik(homogeneous(r, p), config=fc.robot.config_of(fc.q), near=fc.q)
+            result = fc.robot.ik(homogeneous(r, p), near=fc.q)  # nearest: continuous
         except ValueError as exc:
             raise RuntimeFailure("E704", f"force control: {exc}", m.span) from None
         if result.status is not IKStatus.OK or result.q is None:

@@ -161,3 +161,25 @@ def test_without_removes_a_hole(run_cli: Run) -> None:
     proc = run_cli("run", str(REPO / "programs" / "al" / "tornillo.al"), "--cell", "tornillo",
                    "--without", "bloque.hole", expect=3)
     assert "No hay agujero" in proc.stderr
+
+
+@pytest.mark.parametrize(("sig", "code"), [("SIGTERM", 143), ("SIGINT", 130)])
+def test_a_signal_ends_the_run_and_still_writes_the_report(tmp_path: Path, sig: str, code: int) -> None:
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    prog = write(tmp_path, "long.al", "BEGIN\n  PRINT(\"start\");\n  PAUSE 1000*seconds;\nEND\n")
+    out = tmp_path / "r.json"
+    proc = subprocess.Popen([sys.executable, "-m", "robolang", "run", prog, "--report", str(out)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert proc.stdout is not None
+    assert proc.stdout.readline() == "start\n"  # it is running
+    time.sleep(0.5)
+    proc.send_signal(getattr(signal, sig))
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == code, err
+    assert "Traceback" not in err and f"interrupted by signal {code - 128}" in err
+    doc = json.loads(out.read_text(encoding="utf-8"))
+    assert doc["status"] == "interrupted" and doc["exit_code"] == code and doc["sim_time_s"] > 0
