@@ -99,7 +99,7 @@ def _ring_and_outline(size: tuple[float, float, float], hole: tuple[float, float
 
 
 def block_with_hole_mesh(size: tuple[float, float, float], hole: tuple[float, float, float, float],
-                         segments: int = 12) -> tuple[list[list[float]], list[int]]:
+                         segments: int = 24) -> tuple[list[list[float]], list[int]]:
     """A closed triangle mesh of a box (centred at the origin) with a blind vertical hole (its look).
 
     Hand-written (no mesh library is installed): the top face is the ring between the hole's

@@ -152,7 +152,7 @@ class _Return(Exception):
 class _Env:
     """Where names live for a piece of running code: activation stores by owner, ⊗, the arm."""
 
-    __slots__ = ("arm", "block_monitors", "depth", "here", "motion", "stores")
+    __slots__ = ("arm", "block_monitors", "depth", "here", "monitor_origin", "motion", "stores")
 
     def __init__(self, stores: dict[int, dict[int, Value]], depth: int = 0) -> None:
         self.stores = stores
@@ -161,11 +161,13 @@ class _Env:
         self.motion: _Motion | None = None
         self.depth = depth
         self.block_monitors: list[_ActiveMonitor] | None = None
+        self.monitor_origin: float | None = None  # when the monitor being evaluated was armed
 
     def copy(self) -> _Env:
         other = _Env(self.stores, self.depth)
         other.here, other.arm, other.motion = self.here, self.arm, self.motion
         other.block_monitors = self.block_monitors
+        other.monitor_origin = self.monitor_origin
         return other
 
 
@@ -1080,7 +1082,8 @@ class Executor:
             w = self._wrench_of(arm)
             return float(np.dot(w[:3] if fn == "force" else w[3:], axis))
         if fn == "elapsed":
-            mon = getattr(env, "_monitor_origin", None)
+            # DURATION in a condition: since the MOVE began, or since the monitor was armed
+            mon = env.monitor_origin
             origin = env.motion.t0 if env.motion is not None else (mon if mon is not None else 0.0)
             return self.t - origin
         if fn == "aml.monitor":
@@ -1158,7 +1161,9 @@ class Executor:
             if not mon.enabled:
                 continue
             env = mon.env
-            if self._ev(mon.node.condition, _MonitorEnv(env, mon.armed_at)):
+            cond_env = env.copy()
+            cond_env.monitor_origin = mon.armed_at
+            if self._ev(mon.node.condition, cond_env):
                 mon.enabled = False
                 label = f"{mon.node.label}: " if mon.node.label else ""
                 self._event(mon.node.span, "monitor", f"{label}monitor at line {mon.node.span.line} fired")
@@ -1569,17 +1574,6 @@ class Executor:
             )
         fc.q = result.q
         return result.q
-
-
-class _MonitorEnv(_Env):
-    """The environment a monitor's condition is evaluated in: ``DURATION`` counts from arming."""
-
-    __slots__ = ("_monitor_origin",)
-
-    def __init__(self, env: _Env, origin: float) -> None:
-        super().__init__(env.stores, env.depth)
-        self.here, self.arm, self.motion = env.here, env.arm, env.motion
-        self._monitor_origin = origin
 
 
 @dataclass
