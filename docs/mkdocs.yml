@@ -16,6 +16,7 @@ nav:
   - AML language: aml-language.md
   - Running programs: execution.md
   - Simulation: simulation.md
+  - Recordings and pictures: recordings.md
   - Command line: cli.md
 markdown_extensions:
   - toc:

@@ -356,6 +356,12 @@ def _cmd_run(args: argparse.Namespace) -> int:
     if dialect not in ("al", "aml"):
         raise UsageError(
             f"{args.file}: cannot tell the language from the extension; use .al or .aml, or --dialect")
+    if (args.snapshot or args.video) and args.backend != "bullet":
+        raise UsageError("--snapshot and --video render the PyBullet scene: use --backend bullet")
+    for option, value, suffix in (("--snapshot", args.snapshot, ".png"), ("--video", args.video, ".gif"),
+                                  ("--save", args.save, ".rrd"), ("--report", args.report, ".json")):
+        if value and not value.lower().endswith(suffix):
+            raise UsageError(f"{option} writes a {suffix} file, not {value}")
     if args.max_sim_time <= 0:
         raise UsageError("--max-sim-time must be positive")
     if not 1 <= args.tick_hz <= 10000:
@@ -414,7 +420,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
             print(event.text, flush=True)
         elif event.kind == "prompt":
             print(event.text, flush=True)
-        elif event.kind == "trace":
+        elif event.kind == "trace" and args.trace:
             print(f"{event.t_s:9.3f} s  {event.file}:{event.line}  {event.text}", flush=True)
         elif event.kind == "monitor" and args.trace:
             print(f"{event.t_s:9.3f} s  {event.file}:{event.line}  ** {event.text}", flush=True)
@@ -445,7 +451,11 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
         previous = signal.signal(signal.SIGTERM, terminate)
         try:
-            result: RunResult = execute(program, cell, args.backend, options, show, sources, gui=gui)
+            save = Path(args.save) if args.save else None
+            result: RunResult = execute(
+                program, cell, args.backend, options, show, sources, gui=gui, save=save,
+                snapshot=Path(args.snapshot) if args.snapshot else None,
+                video=Path(args.video) if args.video else None, fps=args.fps)
         finally:
             signal.signal(signal.SIGTERM, previous)
     except CellError as exc:
@@ -507,6 +517,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--robot", help="replace the cell's first arm by this robot model")
     p.add_argument("--dialect", choices=("al", "aml"), help="the language (default: from the extension)")
     p.add_argument("--report", metavar="OUT.json", help="write the run report (JSON, mm and degrees)")
+    p.add_argument("--save", metavar="RUN.rrd",
+                   help="write a rerun recording of the run (view it with: rerun RUN.rrd)")
+    p.add_argument("--snapshot", metavar="OUT.png", help="bullet: a picture of the final scene")
+    p.add_argument("--video", metavar="OUT.gif", help="bullet: an animated GIF of the run")
+    p.add_argument("--fps", type=_positive_float, default=10.0, help="frames per simulated second of --video")
     p.add_argument("--trace", action="store_true", help="print each executed statement with the sim time")
     p.add_argument("--max-sim-time", type=_positive_float, default=3600.0, metavar="S",
                    help="stop a run after S seconds of simulated time (default 3600)")

@@ -22,11 +22,12 @@ from __future__ import annotations
 import math
 import tempfile
 from collections.abc import Mapping
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from robolang.backends.bullet_model import FINGER_JOINTS, SENSOR_JOINT, gripper_urdf
+from robolang.backends.bullet_model import FINGER_JOINTS, SENSOR_JOINT, block_with_hole_mesh, gripper_urdf
 from robolang.backends.quiet import quiet_stdout
 from robolang.spatial.types import FloatArray
 from robolang.workcell.cell import ArmSpec, Body, Cell, CellError
@@ -78,61 +79,14 @@ def _matrix(position: object, quaternion: object) -> FloatArray:
     return m
 
 
-def _ring_and_outline(size: tuple[float, float, float], hole: tuple[float, float, float, float],
-                      segments: int) -> tuple[list[tuple[float, float]], list[tuple[float, float]]]:
-    """Points of the hole's circle and, on the same rays from its centre, of the box outline."""
-    sx, sy, _ = (v / 2 for v in size)
-    diameter, _, hx, hy = hole
-    r = diameter / 2
-    corners = [math.atan2(cy - hy, cx - hx) for cx, cy in ((sx, sy), (-sx, sy), (-sx, -sy), (sx, -sy))]
-    angles = sorted({*(2 * math.pi * i / segments - math.pi for i in range(segments)), *corners})
-    ring: list[tuple[float, float]] = []
-    outline: list[tuple[float, float]] = []
-    for a in angles:
-        c, s = math.cos(a), math.sin(a)
-        ring.append((hx + r * c, hy + r * s))
-        tx = ((sx if c > 0 else -sx) - hx) / c if abs(c) > 1e-12 else math.inf
-        ty = ((sy if s > 0 else -sy) - hy) / s if abs(s) > 1e-12 else math.inf
-        t = min(tx, ty)
-        outline.append((hx + t * c, hy + t * s))
-    return ring, outline
+@dataclass(frozen=True)
+class Camera:
+    """Where a picture is taken from: target point (m), distance (m), yaw and pitch (degrees)."""
 
-
-def block_with_hole_mesh(size: tuple[float, float, float], hole: tuple[float, float, float, float],
-                         segments: int = 24) -> tuple[list[list[float]], list[int]]:
-    """A closed triangle mesh of a box (centred at the origin) with a blind vertical hole (its look).
-
-    Hand-written (no mesh library is installed): the top face is the ring between the hole's
-    circle and the box outline, seen from the hole's centre (the outline is star-shaped from
-    any interior point), so each circle vertex pairs with the outline point on the same ray.
-    """
-    sz = size[2] / 2
-    _, depth, hx, hy = hole
-    ring, outline = _ring_and_outline(size, hole, segments)
-    n = len(ring)
-    top, bottom, floor = sz, -sz, sz - depth
-    verts: list[list[float]] = []
-
-    def add(x: float, y: float, z: float) -> int:
-        verts.append([x, y, z])
-        return len(verts) - 1
-
-    ring_top = [add(x, y, top) for x, y in ring]
-    ring_floor = [add(x, y, floor) for x, y in ring]
-    out_top = [add(x, y, top) for x, y in outline]
-    out_bottom = [add(x, y, bottom) for x, y in outline]
-    centre_floor = add(hx, hy, floor)
-    centre_bottom = add(hx, hy, bottom)
-    tris: list[int] = []
-    for i in range(n):
-        j = (i + 1) % n
-        tris += [ring_top[i], out_top[i], out_top[j], ring_top[i], out_top[j], ring_top[j]]  # top ring
-        tris += [out_top[i], out_bottom[i], out_bottom[j], out_top[i], out_bottom[j], out_top[j]]  # sides
-        # the hole's wall
-        tris += [ring_top[i], ring_top[j], ring_floor[j], ring_top[i], ring_floor[j], ring_floor[i]]
-        tris += [centre_floor, ring_floor[j], ring_floor[i]]  # hole bottom
-        tris += [centre_bottom, out_bottom[i], out_bottom[j]]  # block bottom
-    return verts, tris
+    target: tuple[float, float, float]
+    distance: float
+    yaw: float = 35.0
+    pitch: float = -30.0
 
 
 class BulletBackend:
@@ -313,6 +267,30 @@ class BulletBackend:
         for arm in self.arms.values():
             out += arm.collisions()
         return out
+
+    def render(self, width: int, height: int, camera: Camera | None = None) -> np.ndarray:
+        """The scene as an RGB image (h, w, 3) from ``camera``, rendered headless (TinyRenderer)."""
+        cam = camera or self.default_camera()
+        c = self.client
+        view = p.computeViewMatrixFromYawPitchRoll(
+            cameraTargetPosition=list(cam.target), distance=cam.distance, yaw=cam.yaw, pitch=cam.pitch,
+            roll=0, upAxisIndex=2)
+        proj = p.computeProjectionMatrixFOV(fov=45, aspect=width / height, nearVal=0.02, farVal=20)
+        w, h, rgba, _, _ = p.getCameraImage(width, height, view, proj, renderer=p.ER_TINY_RENDERER,
+                                            physicsClientId=c)
+        return np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)[:, :, :3].copy()
+
+    def default_camera(self) -> Camera:
+        """A camera that sees the whole cell: the arms' bases and the bodies, from the front left."""
+        points = [b.pose[:3, 3] for b in self.cell.bodies]
+        for name, arm in self.arms.items():
+            points += list(arm.robot.fk_all(self.joint_positions(name))[:, :3, 3])
+        pts = np.array(points)
+        low, high = pts.min(axis=0), pts.max(axis=0)
+        centre = (low + high) / 2
+        size = max(0.5, float(np.linalg.norm(high - low)))
+        target = (float(centre[0]), float(centre[1]), float(centre[2]))
+        return Camera(target, 1.25 * size, yaw=40.0, pitch=-25.0)
 
     def close(self) -> None:
         """Disconnect and remove the generated files."""

@@ -1,4 +1,4 @@
-"""The simulated arm for PyBullet: the DH robot's URDF with a wrist F/T joint and a parallel-jaw gripper.
+"""Simulated geometry: the DH robot's URDF with a wrist F/T joint and a gripper; drilled blocks.
 
 Links after the arm's ``flange``: ``palm`` on the fixed ``sensor_joint`` (PyBullet's joint
 force/torque sensor goes there: it measures everything the hand touches), two fingers on
@@ -8,6 +8,8 @@ reach exactly to the tool point, so what they hold sits where the program's fram
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -84,3 +86,60 @@ def gripper_urdf(robot: Robot, max_opening: float) -> str:
     )
     parts.append("</robot>\n")
     return "".join(parts)
+
+
+def _ring_and_outline(size: tuple[float, float, float], hole: tuple[float, float, float, float],
+                      segments: int) -> tuple[list[tuple[float, float]], list[tuple[float, float]]]:
+    """Points of the hole's circle and, on the same rays from its centre, of the box outline."""
+    sx, sy, _ = (v / 2 for v in size)
+    diameter, _, hx, hy = hole
+    r = diameter / 2
+    corners = [math.atan2(cy - hy, cx - hx) for cx, cy in ((sx, sy), (-sx, sy), (-sx, -sy), (sx, -sy))]
+    angles = sorted({*(2 * math.pi * i / segments - math.pi for i in range(segments)), *corners})
+    ring: list[tuple[float, float]] = []
+    outline: list[tuple[float, float]] = []
+    for a in angles:
+        c, s = math.cos(a), math.sin(a)
+        ring.append((hx + r * c, hy + r * s))
+        tx = ((sx if c > 0 else -sx) - hx) / c if abs(c) > 1e-12 else math.inf
+        ty = ((sy if s > 0 else -sy) - hy) / s if abs(s) > 1e-12 else math.inf
+        t = min(tx, ty)
+        outline.append((hx + t * c, hy + t * s))
+    return ring, outline
+
+
+def block_with_hole_mesh(size: tuple[float, float, float], hole: tuple[float, float, float, float],
+                         segments: int = 24) -> tuple[list[list[float]], list[int]]:
+    """A closed triangle mesh of a box (centred at the origin) with a blind vertical hole (its look).
+
+    Hand-written (no mesh library is installed): the top face is the ring between the hole's
+    circle and the box outline, seen from the hole's centre (the outline is star-shaped from
+    any interior point), so each circle vertex pairs with the outline point on the same ray.
+    """
+    sz = size[2] / 2
+    _, depth, hx, hy = hole
+    ring, outline = _ring_and_outline(size, hole, segments)
+    n = len(ring)
+    top, bottom, floor = sz, -sz, sz - depth
+    verts: list[list[float]] = []
+
+    def add(x: float, y: float, z: float) -> int:
+        verts.append([x, y, z])
+        return len(verts) - 1
+
+    ring_top = [add(x, y, top) for x, y in ring]
+    ring_floor = [add(x, y, floor) for x, y in ring]
+    out_top = [add(x, y, top) for x, y in outline]
+    out_bottom = [add(x, y, bottom) for x, y in outline]
+    centre_floor = add(hx, hy, floor)
+    centre_bottom = add(hx, hy, bottom)
+    tris: list[int] = []
+    for i in range(n):
+        j = (i + 1) % n
+        tris += [ring_top[i], out_top[i], out_top[j], ring_top[i], out_top[j], ring_top[j]]  # top ring
+        tris += [out_top[i], out_bottom[i], out_bottom[j], out_top[i], out_bottom[j], out_top[j]]  # sides
+        # the hole's wall
+        tris += [ring_top[i], ring_top[j], ring_floor[j], ring_top[i], ring_floor[j], ring_floor[i]]
+        tris += [centre_floor, ring_floor[j], ring_floor[i]]  # hole bottom
+        tris += [centre_bottom, out_bottom[i], out_bottom[j]]  # block bottom
+    return verts, tris

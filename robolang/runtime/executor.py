@@ -34,6 +34,7 @@ from robolang.kinematics.robot import Robot
 from robolang.motion import trajectory as traj_mod
 from robolang.motion.cartesian import PathError, straight_line
 from robolang.motion.trajectory import Limits, Trajectory, TrajectoryError
+from robolang.recording.protocol import SAMPLE_RATE, ArmSample, Recorder
 from robolang.runtime.errors import ProgramAborted, RuntimeFailure
 from robolang.runtime.evaluate import FUNCTIONS, GLOBALS, EvaluationError
 from robolang.runtime.frames import FrameTree, Link
@@ -249,6 +250,7 @@ class Executor:
         options: RunOptions | None = None,
         on_event: Callable[[RunEvent], None] | None = None,
         sources: dict[str, Any] | None = None,
+        recorder: Recorder | None = None,
     ) -> None:
         self.program = program
         self.backend = backend
@@ -277,6 +279,9 @@ class Executor:
         self._wrench: dict[str, FloatArray] = {}
         self._sf_uid: int | None = None
         self._sf_known = False
+        self.recorder = recorder
+        self._decimation = max(1, round(self.options.tick_hz / SAMPLE_RATE))
+        self._commanded: dict[str, FloatArray] = {}
 
     # ------------------------------------------------------------------ running
     def run(self) -> RunResult:
@@ -306,6 +311,11 @@ class Executor:
             status, message, code = "interrupted", f"interrupted by signal {signum}", 128 + signum
             self._event(self._current_span(), "error", message)
             self._brake_all()
+        if self.recorder is not None:
+            for d in diagnostics:
+                self.recorder.event(RunEvent(round(self.t, 6), d.span.file, d.span.line, "error",
+                                             f"{d.code}: {d.message}"))
+            self._record()  # the final state
         arms = {}
         for name, state in self.arms.items():
             robot = state.spec.robot
@@ -379,7 +389,7 @@ class Executor:
         if not self.motions and not self.hands_moving and not timers:
             self._deadlock(waits)
         steps = 1
-        if self.backend.exact and not self.hands_moving and not self._watching():
+        if self.backend.exact and not self.hands_moving and not self._watching() and self.recorder is None:
             goal = min([m.end for m in self.motions] + timers)
             steps = max(1, math.ceil((goal - self.t) / self.dt - 1e-6))
         limit = self.options.max_sim_time
@@ -389,9 +399,13 @@ class Executor:
         self.ticks += steps
         self.t = self.ticks * self.dt
         for m in self.motions:
-            self.backend.command(m.arm, self._setpoint(m))
+            q = self._setpoint(m)
+            self._commanded[m.arm] = q
+            self.backend.command(m.arm, q)
         self.backend.step(steps * self.dt)
         self._wrench.clear()
+        if self.recorder is not None and self.ticks % self._decimation == 0:
+            self._record()
         if not self.backend.exact:
             hits = self.backend.collisions()
             if hits:
@@ -422,6 +436,16 @@ class Executor:
                 hint="an endless loop? raise the limit with --max-sim-time",
             )
 
+    def _record(self) -> None:
+        """Hand the recorder a sample of every arm and body."""
+        assert self.recorder is not None
+        arms = {}
+        for name in self.arms:
+            q = self.backend.joint_positions(name)
+            arms[name] = ArmSample(q, self._commanded.get(name, q), self._wrench_of(name),
+                                   self.backend.gripper(name)[0])
+        self.recorder.sample(self.t, self.ticks, arms, self.backend.object_poses())
+
     def _current_span(self) -> Span:
         """The statement the run is busy with: a moving arm's MOVE, else the last one started."""
         for m in self.motions:
@@ -446,6 +470,8 @@ class Executor:
             self.events.append(ev)
         if self.on_event is not None:
             self.on_event(ev)
+        if self.recorder is not None:
+            self.recorder.event(ev)
 
     # ------------------------------------------------------------------ statements
     def _block(self, body: Sequence[ir.Stmt], env: _Env, top: bool = False) -> _Gen:
@@ -469,7 +495,7 @@ class Executor:
                 stmt.span,
                 hint="an endless loop?",
             )
-        if self.options.trace and not isinstance(stmt, ir.Block | ir.Declare):
+        if (self.options.trace or self.recorder is not None) and not isinstance(stmt, ir.Block | ir.Declare):
             self._event(stmt.span, "trace", self._source_text(stmt.span))
         handler = _HANDLERS[type(stmt)]
         yield from handler(self, stmt, env)

@@ -10,6 +10,7 @@ from robolang.backends.kinematic import KinematicBackend
 from robolang.backends.protocol import Backend
 from robolang.diagnostics import Diagnostic
 from robolang.ir import nodes as ir
+from robolang.recording.protocol import Recorder
 from robolang.runtime.executor import Executor, RunEvent, RunOptions, RunResult
 from robolang.source import SourceFile
 from robolang.workcell.cell import Cell, load_cell
@@ -40,8 +41,19 @@ def execute(
     on_event: Callable[[RunEvent], None] | None = None,
     sources: dict[str, SourceFile] | None = None,
     gui: bool = False,
+    save: Path | None = None,
+    snapshot: Path | None = None,
+    video: Path | None = None,
+    fps: float = 10.0,
 ) -> RunResult:
-    """Run a checked program in ``cell`` on the named backend; the backend is always closed."""
+    """Run a checked program in ``cell`` on the named backend; the backend is always closed.
+
+    ``save`` writes a rerun recording of the run there; ``snapshot`` a PNG of the final scene
+    and ``video`` a GIF of the run at ``fps`` (both need the PyBullet backend). All are written
+    however the run ends.
+    """
+    if (snapshot is not None or video is not None) and backend != "bullet":
+        raise ValueError("pictures (snapshot, video) need the PyBullet backend")
     world: Backend
     if backend == "kinematic":
         world = KinematicBackend(cell)
@@ -51,10 +63,33 @@ def execute(
         world = BulletBackend(cell, gui=gui)
     else:
         raise ValueError(f"unknown backend {backend!r} (available: {', '.join(BACKENDS)})")
+    recorder: Recorder | None = None
     try:
-        return Executor(program, world, cell, options, on_event, dict(sources or {})).run()
+        parts: list[Recorder] = []
+        if save is not None:
+            from robolang.recording.rerun_recorder import RerunRecorder
+
+            name = Path(program.files[0]).stem if program.files else "program"
+            parts.append(RerunRecorder(save, cell, name))
+        if video is not None:
+            from robolang.recording.pictures import VideoRecorder
+
+            parts.append(VideoRecorder(world, video, fps))  # type: ignore[arg-type]
+        if parts:
+            from robolang.recording.pictures import Recorders
+
+            recorder = parts[0] if len(parts) == 1 else Recorders(*parts)
+        return Executor(program, world, cell, options, on_event, dict(sources or {}), recorder).run()
     finally:
-        world.close()
+        try:
+            if snapshot is not None:
+                from robolang.recording.pictures import save_png
+
+                save_png(snapshot, world.render(640, 480))  # type: ignore[union-attr]
+            if recorder is not None:
+                recorder.close()
+        finally:
+            world.close()
 
 
 class ProgramErrors(ValueError):
