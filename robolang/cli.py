@@ -13,9 +13,10 @@ import json
 import math
 import os
 import sys
+import time
 import traceback
 from collections.abc import Sequence
-from typing import TYPE_CHECKING, NoReturn
+from typing import TYPE_CHECKING, Any, NoReturn
 
 from robolang import __version__
 
@@ -347,6 +348,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     from robolang.runtime.executor import RunEvent, RunOptions, RunResult
     from robolang.runtime.report import report
     from robolang.runtime.run import DEFAULT_CELLS, check_for_run, execute, with_robot
+    from robolang.source import Span
     from robolang.workcell.cell import CellError, load_cell
 
     path = Path(args.file)
@@ -359,7 +361,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
     if (args.snapshot or args.video) and args.backend != "bullet":
         raise UsageError("--snapshot and --video render the PyBullet scene: use --backend bullet")
     for option, value, suffix in (("--snapshot", args.snapshot, ".png"), ("--video", args.video, ".gif"),
-                                  ("--save", args.save, ".rrd"), ("--report", args.report, ".json")):
+                                  ("--save", args.save, ".rrd"), ("--report", args.report, ".json"),
+                                  ("--trajectory", args.trajectory, ".csv")):
         if value and not value.lower().endswith(suffix):
             raise UsageError(f"{option} writes a {suffix} file, not {value}")
     if args.max_sim_time <= 0:
@@ -433,8 +436,22 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
     # PROMPT reads the operator's line when a terminal is attached and no --answer was given
     interactive = sys.stdin.isatty() and not args.answer
+    started = time.monotonic()
+    shown = [False]
+
+    def progress(t: float, span: Span) -> None:
+        wall = time.monotonic() - started
+        if wall < 2.0:
+            return
+        line = f"  {t:8.1f} s  {span.file}:{span.line}  ({t / wall:.0f}x real time)"
+        print("\r" + line[:100].ljust(100), end="", file=sys.stderr, flush=True)
+        shown[0] = True
+
+    # the progress line: long runs on a terminal only, never with --quiet or --trace
+    live = sys.stderr.isatty() and not args.quiet and not args.trace
     options = RunOptions(tick_hz=args.tick_hz, max_sim_time=args.max_sim_time, trace=args.trace,
-                         answers=tuple(args.answer or ()), read_line=read_line if interactive else None)
+                         answers=tuple(args.answer or ()), read_line=read_line if interactive else None,
+                         progress=progress if live else None)
     try:
         gui = False
         if args.gui:
@@ -455,7 +472,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
             result: RunResult = execute(
                 program, cell, args.backend, options, show, sources, gui=gui, save=save,
                 snapshot=Path(args.snapshot) if args.snapshot else None,
-                video=Path(args.video) if args.video else None, fps=args.fps)
+                video=Path(args.video) if args.video else None, fps=args.fps,
+                trajectory=Path(args.trajectory) if args.trajectory else None)
         finally:
             signal.signal(signal.SIGTERM, previous)
     except CellError as exc:
@@ -464,6 +482,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
     except Exception:
         write_report(failed_report("error", "internal error", EXIT_INTERNAL, []))
         raise
+    if shown[0]:
+        print("\r" + " " * 100 + "\r", end="", file=sys.stderr, flush=True)
     write_report(report(result, args.file, args.backend, cell.name))
     if result.diagnostics:
         print(render_all(result.diagnostics, sources), file=sys.stderr)
@@ -479,6 +499,52 @@ def _cmd_run(args: argparse.Namespace) -> int:
     else:
         print(f"{args.file}: ok ({summary})", file=sys.stderr)
     return result.exit_code
+
+
+def _cmd_replay(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from robolang.recording.trajectory_csv import TrajectoryError, read_trajectory
+    from robolang.runtime.replay import replay
+    from robolang.runtime.report import report
+    from robolang.runtime.run import make_backend
+    from robolang.workcell.cell import CellError, load_cell
+
+    try:
+        cell = load_cell(args.cell)
+    except CellError as exc:
+        raise UsageError(str(exc)) from None
+    path = Path(args.file)
+    try:
+        log = read_trajectory(path, cell)
+    except TrajectoryError as exc:
+        raise UsageError(str(exc)) from None
+    world = make_backend(cell, args.backend)
+    recorders: list[Any] = []
+    try:
+        if args.save:
+            from robolang.recording.rerun_recorder import RerunRecorder
+
+            recorders.append(RerunRecorder(Path(args.save), cell, path.stem))
+        if args.trajectory:
+            from robolang.recording.trajectory_csv import CsvRecorder
+
+            recorders.append(CsvRecorder(Path(args.trajectory), cell))
+        from robolang.recording.pictures import Recorders
+
+        try:
+            result = replay(log, cell, world, path, recorder=Recorders(*recorders) if recorders else None)
+        except TrajectoryError as exc:
+            raise UsageError(str(exc)) from None
+    finally:
+        for r in recorders:
+            r.close()
+        world.close()
+    if args.report:
+        Path(args.report).write_text(json.dumps(report(result, args.file, args.backend, cell.name), indent=2)
+                                     + "\n", encoding="utf-8")
+    print(f"{args.file}: {result.events[0].text} ({result.sim_time:.3f} s simulated)", file=sys.stderr)
+    return EXIT_OK
 
 
 # ------------------------------------------------------------------------------ parser
@@ -522,7 +588,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--snapshot", metavar="OUT.png", help="bullet: a picture of the final scene")
     p.add_argument("--video", metavar="OUT.gif", help="bullet: an animated GIF of the run")
     p.add_argument("--fps", type=_positive_float, default=10.0, help="frames per simulated second of --video")
+    p.add_argument("--trajectory", metavar="OUT.csv", help="write the arms' joint log (for robolang replay)")
     p.add_argument("--trace", action="store_true", help="print each executed statement with the sim time")
+    p.add_argument("--quiet", action="store_true", help="no progress line on a terminal")
     p.add_argument("--max-sim-time", type=_positive_float, default=3600.0, metavar="S",
                    help="stop a run after S seconds of simulated time (default 3600)")
     p.add_argument("--tick-hz", type=_positive_float, default=240.0, metavar="HZ",
@@ -530,6 +598,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--answer", action="append", metavar="TEXT",
                    help="the operator's answer to a PROMPT (repeat for several)")
     p.set_defaults(func=_cmd_run)
+
+    p = sub.add_parser("replay", help="play a joint log (run --trajectory) back on the simulated arms")
+    p.add_argument("file", metavar="FILE.csv", help="a joint log written by robolang run --trajectory")
+    p.add_argument("--cell", default="default", help="the workcell it was recorded in (default: default)")
+    p.add_argument("--backend", choices=("kinematic", "bullet"), default="bullet")
+    p.add_argument("--save", metavar="RUN.rrd", help="write a rerun recording of the replay")
+    p.add_argument("--trajectory", metavar="OUT.csv", help="write the replay's own joint log")
+    p.add_argument("--report", metavar="OUT.json", help="write the report")
+    p.set_defaults(func=_cmd_replay)
 
     p = sub.add_parser("robots", help="list the robot models")
     p.add_argument("--json", action="store_true", help="print JSON")

@@ -19,7 +19,6 @@ bodies that ask for them, and the wrist sensor tared once at the start with the 
 
 from __future__ import annotations
 
-import math
 import tempfile
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -29,6 +28,7 @@ import numpy as np
 
 from robolang.backends.bullet_model import FINGER_JOINTS, SENSOR_JOINT, block_with_hole_mesh, gripper_urdf
 from robolang.backends.quiet import quiet_stdout
+from robolang.spatial.rotation import quaternion_xyzw
 from robolang.spatial.types import FloatArray
 from robolang.workcell.cell import ArmSpec, Body, Cell, CellError
 
@@ -56,20 +56,7 @@ VELOCITY_GAIN = 1.0
 def _pose(t: FloatArray) -> tuple[list[float], list[float]]:
     """(position, quaternion xyzw) of a 4x4."""
     m = np.asarray(t, dtype=float)
-    r = m[:3, :3]
-    tr = float(np.trace(r))
-    if tr > 0:
-        s = math.sqrt(tr + 1.0) * 2
-        q = [(r[2, 1] - r[1, 2]) / s, (r[0, 2] - r[2, 0]) / s, (r[1, 0] - r[0, 1]) / s, 0.25 * s]
-    else:
-        i = int(np.argmax(np.diag(r)))
-        j, k = (i + 1) % 3, (i + 2) % 3
-        s = math.sqrt(1.0 + r[i, i] - r[j, j] - r[k, k]) * 2
-        q = [0.0, 0.0, 0.0, (r[k, j] - r[j, k]) / s]
-        q[i] = 0.25 * s
-        q[j] = (r[j, i] + r[i, j]) / s
-        q[k] = (r[k, i] + r[i, k]) / s
-    return [float(v) for v in m[:3, 3]], [float(v) for v in q]
+    return [float(v) for v in m[:3, 3]], quaternion_xyzw(m[:3, :3])
 
 
 def _matrix(position: object, quaternion: object) -> FloatArray:
@@ -175,15 +162,20 @@ class BulletBackend:
             return
         pos, orn = _pose(body.pose)
         uid = p.createMultiBody(body.mass, col, vis, pos, orn, physicsClientId=c)
+        self._contact(uid, body)
+        self.names[uid] = body.name
+        self.bodies[body.name] = uid
+        if body.mass > 0:
+            self.dynamic[body.name] = uid
+
+    def _contact(self, uid: int, body: Body) -> None:
+        """A body's friction and, when the cell gives them, its soft-contact stiffness and damping."""
+        c = self.client
         p.changeDynamics(uid, -1, lateralFriction=body.friction, physicsClientId=c)
         if body.stiffness is not None:
             p.changeDynamics(uid, -1, contactStiffness=body.stiffness,
                              contactDamping=body.damping if body.damping is not None else 100.0,
                              physicsClientId=c)
-        self.names[uid] = body.name
-        self.bodies[body.name] = uid
-        if body.mass > 0:
-            self.dynamic[body.name] = uid
 
     def _add_drilled_block(self, body: Body) -> None:
         """A static block with a hole: its triangle mesh, for collision and for the look."""
@@ -199,11 +191,7 @@ class BulletBackend:
                                          flags=p.GEOM_FORCE_CONCAVE_TRIMESH, physicsClientId=c)]
         for k, col in enumerate(shapes):
             uid = p.createMultiBody(0, col, vis if k == 0 else -1, pos, orn, physicsClientId=c)
-            p.changeDynamics(uid, -1, lateralFriction=body.friction, physicsClientId=c)
-            if body.stiffness is not None:
-                p.changeDynamics(uid, -1, contactStiffness=body.stiffness,
-                                 contactDamping=body.damping if body.damping is not None else 100.0,
-                                 physicsClientId=c)
+            self._contact(uid, body)
             self.names[uid] = body.name
             if k == 0:
                 self.bodies[body.name] = uid

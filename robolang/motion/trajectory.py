@@ -59,6 +59,17 @@ class Limits:
         return len(self.velocity)
 
 
+def limits_of(robot: Any, scale: float = 1.0) -> Limits:
+    """A robot's joint limits (a :class:`~robolang.kinematics.robot.Robot`), speeds scaled by ``scale``."""
+    return Limits(
+        np.array([j.max_velocity for j in robot.joints]) * scale,
+        np.array([j.max_acceleration for j in robot.joints]) * scale,
+        np.array([j.max_jerk for j in robot.joints]) * scale,
+        robot.lower,
+        robot.upper,
+    )
+
+
 class Segment(Protocol):
     """A piece of a trajectory: ``ruckig.Trajectory`` or :class:`PathProfile`."""
 

@@ -83,6 +83,8 @@ class RunOptions:
     answers: tuple[str, ...] = ()
     read_line: Callable[[str], str] | None = None
     trace: bool = False
+    #: called about once per simulated second with (sim time, the statement being run)
+    progress: Callable[[float, Span], None] | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -282,6 +284,8 @@ class Executor:
         self.recorder = recorder
         self._decimation = max(1, round(self.options.tick_hz / SAMPLE_RATE))
         self._commanded: dict[str, FloatArray] = {}
+        self._ticks_per_s = max(1, round(self.options.tick_hz))
+        self._progress_mark = 0
 
     # ------------------------------------------------------------------ running
     def run(self) -> RunResult:
@@ -406,6 +410,9 @@ class Executor:
         self._wrench.clear()
         if self.recorder is not None and self.ticks % self._decimation == 0:
             self._record()
+        if self.options.progress is not None and self.ticks // self._ticks_per_s != self._progress_mark:
+            self._progress_mark = self.ticks // self._ticks_per_s
+            self.options.progress(self.t, self._current_span())
         if not self.backend.exact:
             hits = self.backend.collisions()
             if hits:
@@ -1231,13 +1238,7 @@ class Executor:
 
     # ------------------------------------------------------------------ motion
     def _limits(self, robot: Robot, scale: float) -> Limits:
-        return Limits(
-            np.array([j.max_velocity for j in robot.joints]) * scale,
-            np.array([j.max_acceleration for j in robot.joints]) * scale,
-            np.array([j.max_jerk for j in robot.joints]) * scale,
-            robot.lower,
-            robot.upper,
-        )
+        return traj_mod.limits_of(robot, scale)
 
     def _setpoint(self, m: _Motion) -> FloatArray:
         if m.centering is not None:

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import numpy as np
 
 from robolang.runtime.executor import RunResult
+from robolang.spatial.rotation import quaternion_xyzw
 from robolang.spatial.types import FloatArray
 
 
@@ -23,23 +23,7 @@ def _frame_mm(t: FloatArray) -> list[list[float]]:
 
 
 def _quaternion_xyzw(r: FloatArray) -> list[float]:
-    """Unit quaternion (x, y, z, w) of a rotation matrix, w ≥ 0 (Shepperd's method)."""
-    m = np.asarray(r, dtype=float)
-    tr = float(np.trace(m))
-    if tr > 0:
-        s = math.sqrt(tr + 1.0) * 2
-        q = [(m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s, 0.25 * s]
-    else:
-        i = int(np.argmax(np.diag(m)))
-        j, k = (i + 1) % 3, (i + 2) % 3
-        s = math.sqrt(1.0 + m[i, i] - m[j, j] - m[k, k]) * 2
-        q = [0.0, 0.0, 0.0, (m[k, j] - m[j, k]) / s]
-        q[i] = 0.25 * s
-        q[j] = (m[j, i] + m[i, j]) / s
-        q[k] = (m[k, i] + m[i, k]) / s
-    if q[3] < 0:
-        q = [-v for v in q]
-    return [_clean(v, 9) for v in q]
+    return [_clean(v, 9) for v in quaternion_xyzw(r)]
 
 
 def _arm_json(arm: dict[str, Any]) -> dict[str, Any]:

@@ -45,6 +45,7 @@ def execute(
     snapshot: Path | None = None,
     video: Path | None = None,
     fps: float = 10.0,
+    trajectory: Path | None = None,
 ) -> RunResult:
     """Run a checked program in ``cell`` on the named backend; the backend is always closed.
 
@@ -54,15 +55,7 @@ def execute(
     """
     if (snapshot is not None or video is not None) and backend != "bullet":
         raise ValueError("pictures (snapshot, video) need the PyBullet backend")
-    world: Backend
-    if backend == "kinematic":
-        world = KinematicBackend(cell)
-    elif backend == "bullet":
-        from robolang.backends.bullet import BulletBackend
-
-        world = BulletBackend(cell, gui=gui)
-    else:
-        raise ValueError(f"unknown backend {backend!r} (available: {', '.join(BACKENDS)})")
+    world = make_backend(cell, backend, gui)
     recorder: Recorder | None = None
     try:
         parts: list[Recorder] = []
@@ -75,6 +68,10 @@ def execute(
             from robolang.recording.pictures import VideoRecorder
 
             parts.append(VideoRecorder(world, video, fps))  # type: ignore[arg-type]
+        if trajectory is not None:
+            from robolang.recording.trajectory_csv import CsvRecorder
+
+            parts.append(CsvRecorder(trajectory, cell))
         if parts:
             from robolang.recording.pictures import Recorders
 
@@ -85,7 +82,7 @@ def execute(
             if snapshot is not None:
                 from robolang.recording.pictures import save_png
 
-                save_png(snapshot, world.render(640, 480))  # type: ignore[union-attr]
+                save_png(snapshot, world.render(640, 480))  # type: ignore[attr-defined]
             if recorder is not None:
                 recorder.close()
         finally:
@@ -100,6 +97,17 @@ class ProgramErrors(ValueError):
         super().__init__(f"{len(errors)} error(s), first: {errors[0].span}: {errors[0].message}")
         self.diagnostics = diagnostics
         self.sources = sources
+
+
+def make_backend(cell: Cell, backend: str, gui: bool = False) -> Backend:
+    """A backend instance for ``cell`` by name."""
+    if backend == "kinematic":
+        return KinematicBackend(cell)
+    if backend == "bullet":
+        from robolang.backends.bullet import BulletBackend
+
+        return BulletBackend(cell, gui=gui)
+    raise ValueError(f"unknown backend {backend!r} (available: {', '.join(BACKENDS)})")
 
 
 def run_file(

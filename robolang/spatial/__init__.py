@@ -33,6 +33,7 @@ from robolang.spatial.rotation import (
     Axes as Axes,
     axis_angle as axis_angle,
     compose_rotations as compose_rotations,
+    quaternion_xyzw as quaternion_xyzw,
     rot_axis as rot_axis,
     rot_x as rot_x,
     rot_y as rot_y,

@@ -99,6 +99,26 @@ def axis_angle(r: FloatArray) -> tuple[FloatArray, float]:
     return k / float(np.linalg.norm(k)), angle
 
 
+def quaternion_xyzw(r: FloatArray) -> list[float]:
+    """The unit quaternion (x, y, z, w) of a rotation matrix, with w ≥ 0 (Shepperd's method)."""
+    m = np.asarray(r, dtype=float)
+    tr = float(np.trace(m))
+    if tr > 0:
+        s = math.sqrt(tr + 1.0) * 2
+        q = [(m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s, 0.25 * s]
+    else:
+        i = int(np.argmax(np.diag(m)))
+        j, k = (i + 1) % 3, (i + 2) % 3
+        s = math.sqrt(1.0 + m[i, i] - m[j, j] - m[k, k]) * 2
+        q = [0.0, 0.0, 0.0, (m[k, j] - m[j, k]) / s]
+        q[i] = 0.25 * s
+        q[j] = (m[j, i] + m[i, j]) / s
+        q[k] = (m[k, i] + m[i, k]) / s
+    if q[3] < 0:
+        q = [-v for v in q]
+    return [float(v) for v in q]
+
+
 def slerp(r0: FloatArray, r1: FloatArray, s: float) -> FloatArray:
     """The rotation a fraction ``s`` of the way from ``r0`` to ``r1`` along the shortest arc."""
     axis, angle = axis_angle(np.asarray(r0).T @ np.asarray(r1))

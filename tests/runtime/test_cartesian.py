@@ -7,19 +7,13 @@ import pytest
 from hypothesis import assume, given, settings, strategies as st
 
 from robolang.motion.cartesian import PathError, interpolate, straight_line
-from robolang.motion.trajectory import Limits, plan_path, sampled_extremes
+from robolang.motion.trajectory import limits_of, plan_path, sampled_extremes
 from robolang.spatial import rot_x, rot_z
 from robolang.spatial.homogeneous import homogeneous
 from robolang.workcell.cell import load_cell
 
 ARM = load_cell("default").arms["barm"].robot
-LIMITS = Limits(
-    np.array([j.max_velocity for j in ARM.joints]),
-    np.array([j.max_acceleration for j in ARM.joints]),
-    np.array([j.max_jerk for j in ARM.joints]),
-    ARM.lower,
-    ARM.upper,
-)
+LIMITS = limits_of(ARM)
 IN = 0.0254
 
 

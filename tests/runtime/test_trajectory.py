@@ -9,16 +9,10 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from robolang.kinematics.robot import robot
-from robolang.motion.trajectory import Limits, TrajectoryError, brake, plan, sampled_extremes
+from robolang.motion.trajectory import TrajectoryError, brake, limits_of, plan, sampled_extremes
 
 PUMA = robot("puma560")
-LIMITS = Limits(
-    np.array([j.max_velocity for j in PUMA.joints]),
-    np.array([j.max_acceleration for j in PUMA.joints]),
-    np.array([j.max_jerk for j in PUMA.joints]),
-    PUMA.lower,
-    PUMA.upper,
-)
+LIMITS = limits_of(PUMA)
 DT = 1 / 1000
 
 

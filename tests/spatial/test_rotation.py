@@ -99,3 +99,19 @@ def test_require_rotation_explains() -> None:
         require_rotation(np.eye(3) * 2)
     with pytest.raises(ValueError, match="3x3"):
         require_rotation(np.eye(4))
+
+
+@given(st.tuples(st.floats(-1, 1), st.floats(-1, 1), st.floats(-1, 1))
+       .filter(lambda v: sum(x * x for x in v) > 1e-3), st.floats(-math.pi, math.pi))
+def test_quaternion_xyzw_round_trips(axis: tuple[float, float, float], angle: float) -> None:
+    from robolang.spatial import quaternion_xyzw
+
+    r = rot_axis(axis, angle)
+    x, y, z, w = quaternion_xyzw(r)
+    assert abs(x * x + y * y + z * z + w * w - 1) < 1e-12 and w >= 0
+    back = np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+    ])
+    np.testing.assert_allclose(back, r, atol=1e-12)

@@ -1,0 +1,107 @@
+"""Joint trajectories as CSV: written by ``run --trajectory``, played back by ``robolang replay``.
+
+The seed's guided programming in its playback half: what an arm did (or what an operator
+taught) is a time-stamped joint log, and replaying it moves the arm along the same path. The
+file has one row per sample: ``t_s`` then, for every arm, its joints in SI (``barm.q1_rad``,
+``barm.q2_rad`` … or ``…_m`` for prismatic joints) and its opening (``barm.gripper_m``).
+"""
+
+from __future__ import annotations
+
+import csv
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from robolang.recording.protocol import ArmSample, Event
+from robolang.spatial.types import FloatArray
+from robolang.workcell.cell import Cell
+
+
+class TrajectoryError(ValueError):
+    """A trajectory file is wrong (its message names the file and line)."""
+
+
+def _columns(cell: Cell) -> list[str]:
+    names = ["t_s"]
+    for arm, spec in cell.arms.items():
+        for i, joint in enumerate(spec.robot.joints):
+            names.append(f"{arm}.q{i + 1}_{'rad' if joint.joint_type.value == 'revolute' else 'm'}")
+        names.append(f"{arm}.gripper_m")
+    return names
+
+
+class CsvRecorder:
+    """A recorder writing every sample's joints (commanded: the path the arm was sent along)."""
+
+    def __init__(self, path: Path, cell: Cell) -> None:
+        self.path = path
+        self.cell = cell
+        self.rows: list[list[float]] = []
+        self._closed = False
+
+    def sample(self, t: float, step: int, arms: Mapping[str, ArmSample],
+               objects: Mapping[str, FloatArray]) -> None:
+        """Keep one row."""
+        row = [t]
+        for arm in self.cell.arms:
+            s = arms[arm]
+            row += [float(v) for v in s.commanded] + [float(s.gripper)]
+        self.rows.append(row)
+
+    def event(self, event: Event) -> None:
+        """Only joints."""
+
+    def close(self) -> None:
+        """Write the file."""
+        if self._closed:
+            return
+        self._closed = True
+        with self.path.open("w", newline="", encoding="utf-8") as f:
+            out = csv.writer(f)
+            out.writerow(_columns(self.cell))
+            for row in self.rows:
+                out.writerow([repr(v) for v in row])
+
+
+@dataclass(frozen=True)
+class JointLog:
+    """A read trajectory: times (N,), and per arm its joints (N, n) and openings (N,)."""
+
+    times: FloatArray
+    joints: Mapping[str, FloatArray]
+    grippers: Mapping[str, FloatArray]
+
+
+def read_trajectory(path: Path, cell: Cell) -> JointLog:
+    """Read a trajectory written for ``cell`` (the same arms and joints)."""
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise TrajectoryError(f"{path}: no such file") from None
+    rows = list(csv.reader(text.splitlines()))
+    want = _columns(cell)
+    if not rows or rows[0] != want:
+        raise TrajectoryError(f"{path}:1: the columns are not those of the cell '{cell.name}' "
+                              f"(expected {', '.join(want)})")
+    values = []
+    for k, row in enumerate(rows[1:], start=2):
+        try:
+            values.append([float(v) for v in row])
+        except ValueError:
+            raise TrajectoryError(f"{path}:{k}: not a number in {row}") from None
+        if len(row) != len(want):
+            raise TrajectoryError(f"{path}:{k}: {len(row)} values, the header has {len(want)}")
+    data = np.array(values, dtype=float).reshape(-1, len(want))
+    if len(data) == 0 or np.any(np.diff(data[:, 0]) < 0):
+        raise TrajectoryError(f"{path}: needs rows in time order")
+    joints, grippers = {}, {}
+    col = 1
+    for arm, spec in cell.arms.items():
+        joints[arm] = data[:, col:col + spec.robot.dof]
+        col += spec.robot.dof
+        grippers[arm] = data[:, col]
+        col += 1
+    return JointLog(data[:, 0], joints, grippers)
