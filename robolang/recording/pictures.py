@@ -55,6 +55,9 @@ class VideoRecorder:
     def event(self, event: Event) -> None:
         """Frames only."""
 
+    def monitors(self, t: float, values: Mapping[str, tuple[float, ...]]) -> None:
+        """Frames only."""
+
     def close(self) -> None:
         """Write the GIF (one frame per period; the last frame held a second)."""
         if self._closed or not self.frames:
@@ -87,6 +90,11 @@ class Recorders:
         """To each."""
         for r in self.recorders:
             r.event(event)
+
+    def monitors(self, t: float, values: Mapping[str, tuple[float, ...]]) -> None:
+        """To each."""
+        for r in self.recorders:
+            r.monitors(t, values)
 
     def close(self) -> None:
         """Close each (all of them, even if one fails)."""

@@ -52,6 +52,10 @@ class Recorder(Protocol):
         """A statement, PRINT, monitor trip, ABORT or error."""
         ...
 
+    def monitors(self, t: float, values: Mapping[str, tuple[float, ...]]) -> None:
+        """Watched values at time ``t``: name → (value, threshold) or (value, low, high)."""
+        ...
+
     def close(self) -> None:
         """Write everything buffered and close the file (idempotent)."""
         ...
@@ -77,6 +81,9 @@ class NullRecorder:
         """Nothing."""
 
     def event(self, event: Event) -> None:
+        """Nothing."""
+
+    def monitors(self, t: float, values: Mapping[str, tuple[float, ...]]) -> None:
         """Nothing."""
 
     def close(self) -> None:

@@ -11,6 +11,9 @@ Entity paths and timelines (fixed, so that tools and tests can rely on them):
 * ``/series/<arm>/q_actual``, ``/series/<arm>/q_commanded`` (SI: rad or m per joint),
   ``/series/<arm>/wrench`` (N, N·m: what the environment exerts on the hand, station frame),
   ``/series/<arm>/gripper`` (m);
+* ``/monitors/<name>`` — what each armed monitor watches, with its limits: an AL condition
+  ``a > b`` (or <, ≥, ≤) as (a, b), an AML monitor as (reading, low, high), in SI or the AML
+  sensor's unit; ``<name>`` is the monitor's label or ``line<N>``, an AML sensor's name;
 * ``/log/program`` — every executed statement (``file:line  text``), ``/log/print`` — PRINT and
   PROMPT, ``/log/monitors`` — monitor trips, ``/log/diagnostics`` — errors, with the ABORT.
 
@@ -68,6 +71,7 @@ class RerunRecorder:
         self._steps: list[int] = []
         self._arms: dict[str, list[ArmSample]] = {a: [] for a in cell.arms}
         self._objects: dict[str, list[FloatArray]] = {}
+        self._monitor_rows: dict[str, tuple[list[float], list[list[float]]]] = {}
         self._trees: dict[str, object] = {}
         self._closed = False
         self._tmp = tempfile.TemporaryDirectory(prefix="robolang-rrd-")
@@ -137,6 +141,13 @@ class RerunRecorder:
         for name, pose in objects.items():
             self._objects.setdefault(name, []).append(np.asarray(pose, dtype=float))
 
+    def monitors(self, t: float, values: Mapping[str, tuple[float, ...]]) -> None:
+        """Buffer watched values (each monitor has its own times: it watches only while armed)."""
+        for name, v in values.items():
+            times, rows = self._monitor_rows.setdefault(name, ([], []))
+            times.append(t)
+            rows.append(list(v))
+
     def event(self, event: Event) -> None:
         """Log an event at its time."""
         rr = self._rr
@@ -198,6 +209,12 @@ class RerunRecorder:
                     break
                 columns = joint.compute_transform_columns(opening)
                 self.rec.send_columns("/tf", indexes=indexes, columns=columns)
+        for name, (times, rows) in self._monitor_rows.items():
+            entity = f"/monitors/{name}"
+            labels = ["value", "threshold"] if len(rows[0]) == 2 else ["value", "low", "high"]
+            self.rec.log(entity, rr.SeriesLines(names=labels), static=True)
+            self.rec.send_columns(entity, indexes=[rr.TimeColumn("sim_time", duration=times)],
+                                  columns=rr.Scalars.columns(scalars=np.array(rows, dtype=float)))
         for name, poses in self._objects.items():
             if len(poses) != len(t):
                 continue

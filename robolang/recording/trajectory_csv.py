@@ -54,6 +54,9 @@ class CsvRecorder:
     def event(self, event: Event) -> None:
         """Only joints."""
 
+    def monitors(self, t: float, values: Mapping[str, tuple[float, ...]]) -> None:
+        """Only joints."""
+
     def close(self) -> None:
         """Write the file."""
         if self._closed:

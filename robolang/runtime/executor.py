@@ -452,6 +452,23 @@ class Executor:
             arms[name] = ArmSample(q, self._commanded.get(name, q), self._wrench_of(name),
                                    self.backend.gripper(name)[0])
         self.recorder.sample(self.t, self.ticks, arms, self.backend.object_poses())
+        watched: dict[str, tuple[float, ...]] = {}
+        for mon in self.monitors:
+            cond = mon.node.condition
+            if mon.enabled and isinstance(cond, ir.Apply) and cond.fn in ("gt", "lt", "ge", "le"):
+                env = mon.env.copy()
+                env.monitor_origin = mon.armed_at
+                try:
+                    value, limit = (float(self._ev(a, env)) for a in cond.args)
+                except (RuntimeFailure, TypeError, ValueError):
+                    continue
+                watched[mon.node.label or f"line{mon.node.span.line}"] = (value, limit)
+        for m in self.motions:
+            for g in m.guards:
+                for sensor in g.sensors:
+                    watched[sensor] = (self._sensor(m.arm, sensor), g.low, g.high)
+        if watched:
+            self.recorder.monitors(self.t, watched)
 
     def _current_span(self) -> Span:
         """The statement the run is busy with: a moving arm's MOVE, else the last one started."""

@@ -93,7 +93,8 @@ def test_a_pybullet_run_records_the_moving_bodies(tmp_path: Path) -> None:
     assert "/cell/tornillo" in rec.entities and "/cell/bloque" in rec.entities
 
 
-def test_sigterm_still_closes_the_recording(tmp_path: Path) -> None:
+@pytest.mark.parametrize(("sig", "code"), [(signal.SIGTERM, 143), (signal.SIGINT, 130)])
+def test_a_signal_still_closes_the_recording(tmp_path: Path, sig: int, code: int) -> None:
     prog = tmp_path / "long.al"
     prog.write_text('BEGIN\n  PRINT("start");\n  PAUSE 1000*seconds;\nEND\n', encoding="utf-8")
     out, report = tmp_path / "run.rrd", tmp_path / "r.json"
@@ -102,9 +103,9 @@ def test_sigterm_still_closes_the_recording(tmp_path: Path) -> None:
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     assert proc.stdout is not None and proc.stdout.readline() == "start\n"
     time.sleep(0.5)
-    proc.send_signal(signal.SIGTERM)
+    proc.send_signal(sig)
     proc.communicate(timeout=60)
-    assert proc.returncode == 143
+    assert proc.returncode == code
     verify(out)
     assert json.loads(report.read_text(encoding="utf-8"))["status"] == "interrupted"
     t, _ = read(out).series("/series/barm/q_actual")
@@ -139,3 +140,20 @@ def test_pictures_need_the_pybullet_backend(tmp_path: Path) -> None:
     proc = subprocess.run([sys.executable, "-m", "robolang", "run", str(prog), "--backend", "kinematic",
                            "--snapshot", str(tmp_path / "x.png")], capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2 and "--backend bullet" in proc.stderr
+
+
+def test_monitor_values_are_recorded_with_their_threshold(tmp_path: Path) -> None:
+    from robolang.units import OUNCE_FORCE
+
+    result, out = record("""BEGIN
+      MOVE barm TO FRAME(ROT(xhat, 180*deg), VECTOR(25, 20, 0.5)*inches);
+      feel: ON FORCE(zhat) > 10*ounces DO ABORT("touched");
+      MOVE barm TO ⊗ - 1*zhat*inches WITH DURATION = 4*seconds;
+    END
+    """, tmp_path)
+    assert result.status == "aborted" and result.message == "touched"
+    verify(out)
+    t, v = read(out).series("/monitors/feel")
+    assert len(t) > 50 and np.all(v[:, 1] == pytest.approx(10 * OUNCE_FORCE))
+    # below it until the trip, which the run's last sample shows
+    assert v[0, 0] == 0.0 and np.all(v[:-1, 0] <= 10 * OUNCE_FORCE) and v[-1, 0] > 10 * OUNCE_FORCE
