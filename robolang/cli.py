@@ -365,6 +365,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
                                   ("--trajectory", args.trajectory, ".csv")):
         if value and not value.lower().endswith(suffix):
             raise UsageError(f"{option} writes a {suffix} file, not {value}")
+    if args.camera is not None and not (args.camera[2] > 0 and all(math.isfinite(v) for v in args.camera)):
+        raise UsageError("--camera YAW PITCH DISTANCE: the distance (mm) must be positive")
     if args.max_sim_time <= 0:
         raise UsageError("--max-sim-time must be positive")
     if not 1 <= args.tick_hz <= 10000:
@@ -473,7 +475,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
                 program, cell, args.backend, options, show, sources, gui=gui, save=save,
                 snapshot=Path(args.snapshot) if args.snapshot else None,
                 video=Path(args.video) if args.video else None, fps=args.fps,
-                trajectory=Path(args.trajectory) if args.trajectory else None)
+                trajectory=Path(args.trajectory) if args.trajectory else None,
+                camera=(args.camera[0], args.camera[1], args.camera[2] / 1000) if args.camera else None,
+                check_diagnostics=tuple(diagnostics))
         finally:
             signal.signal(signal.SIGTERM, previous)
     except CellError as exc:
@@ -588,6 +592,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--snapshot", metavar="OUT.png", help="bullet: a picture of the final scene")
     p.add_argument("--video", metavar="OUT.gif", help="bullet: an animated GIF of the run")
     p.add_argument("--fps", type=_positive_float, default=10.0, help="frames per simulated second of --video")
+    p.add_argument("--camera", nargs=3, type=float, metavar=("YAW", "PITCH", "DISTANCE"),
+                   help="the pictures' camera: yaw and pitch (deg), distance (mm) from the cell's centre")
     p.add_argument("--trajectory", metavar="OUT.csv", help="write the arms' joint log (for robolang replay)")
     p.add_argument("--trace", action="store_true", help="print each executed statement with the sim time")
     p.add_argument("--quiet", action="store_true", help="no progress line on a terminal")

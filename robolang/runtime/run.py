@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 from robolang.backends.kinematic import KinematicBackend
 from robolang.backends.protocol import Backend
@@ -46,28 +47,36 @@ def execute(
     video: Path | None = None,
     fps: float = 10.0,
     trajectory: Path | None = None,
+    camera: tuple[float, float, float] | None = None,
+    check_diagnostics: tuple[Diagnostic, ...] = (),
 ) -> RunResult:
     """Run a checked program in ``cell`` on the named backend; the backend is always closed.
 
-    ``save`` writes a rerun recording of the run there; ``snapshot`` a PNG of the final scene
-    and ``video`` a GIF of the run at ``fps`` (both need the PyBullet backend). All are written
-    however the run ends.
+    ``save`` writes a rerun recording of the run there (with ``check_diagnostics``, the check's
+    warnings); ``snapshot`` a PNG of the final scene and ``video`` a GIF of the run at ``fps``
+    (both need the PyBullet backend; ``camera`` is yaw, pitch in degrees and distance in m,
+    aimed at the cell's centre); ``trajectory`` the joint log. All are written however the run
+    ends.
     """
     if (snapshot is not None or video is not None) and backend != "bullet":
         raise ValueError("pictures (snapshot, video) need the PyBullet backend")
     world = make_backend(cell, backend, gui)
     recorder: Recorder | None = None
+    parts: list[Recorder] = []
+    view: Any = None
     try:
-        parts: list[Recorder] = []
         if save is not None:
             from robolang.recording.rerun_recorder import RerunRecorder
 
             name = Path(program.files[0]).stem if program.files else "program"
             parts.append(RerunRecorder(save, cell, name))
+        if camera is not None and (video is not None or snapshot is not None):
+            default = world.default_camera()  # type: ignore[attr-defined]
+            view = replace(default, yaw=camera[0], pitch=camera[1], distance=camera[2])
         if video is not None:
             from robolang.recording.pictures import VideoRecorder
 
-            parts.append(VideoRecorder(world, video, fps))  # type: ignore[arg-type]
+            parts.append(VideoRecorder(world, video, fps, camera=view))  # type: ignore[arg-type]
         if trajectory is not None:
             from robolang.recording.trajectory_csv import CsvRecorder
 
@@ -76,17 +85,24 @@ def execute(
             from robolang.recording.pictures import Recorders
 
             recorder = parts[0] if len(parts) == 1 else Recorders(*parts)
+            for d in check_diagnostics:
+                recorder.event(RunEvent(0.0, d.span.file, d.span.line, d.severity.value,
+                                        f"{d.code}: {d.message}"))
         return Executor(program, world, cell, options, on_event, dict(sources or {}), recorder).run()
     finally:
         try:
             if snapshot is not None:
                 from robolang.recording.pictures import save_png
 
-                save_png(snapshot, world.render(640, 480))  # type: ignore[attr-defined]
-            if recorder is not None:
-                recorder.close()
+                save_png(snapshot, world.render(640, 480, view))  # type: ignore[attr-defined]
         finally:
-            world.close()
+            try:
+                if parts:
+                    from robolang.recording.pictures import Recorders
+
+                    Recorders(*parts).close()  # every one of them, even if another fails
+            finally:
+                world.close()
 
 
 class ProgramErrors(ValueError):

@@ -157,3 +157,23 @@ def test_monitor_values_are_recorded_with_their_threshold(tmp_path: Path) -> Non
     assert len(t) > 50 and np.all(v[:, 1] == pytest.approx(10 * OUNCE_FORCE))
     # below it until the trip, which the run's last sample shows
     assert v[0, 0] == 0.0 and np.all(v[:-1, 0] <= 10 * OUNCE_FORCE) and v[-1, 0] > 10 * OUNCE_FORCE
+
+
+def test_the_camera_can_be_chosen_and_check_warnings_are_recorded(tmp_path: Path) -> None:
+    from PIL import Image
+
+    prog = tmp_path / "w.al"
+    # the seed's layout: a ';' before WITH (warning W101)
+    prog.write_text("MOVE barm TO ⊗ + 1*zhat*inches;\nWITH DURATION = 2*seconds;\n", encoding="utf-8")
+    pictures = []
+    for camera in (["--camera", "40", "-25", "1800"], ["--camera", "200", "-60", "1200"]):
+        png, rrd = tmp_path / "c.png", tmp_path / "c.rrd"
+        proc = subprocess.run([sys.executable, "-m", "robolang", "run", str(prog), "--snapshot", str(png),
+                               "--save", str(rrd), *camera],
+                              capture_output=True, text=True, timeout=120)
+        assert proc.returncode == 0, proc.stderr
+        with Image.open(png) as image:
+            pictures.append(np.asarray(image.convert("RGB"), dtype=float))
+    assert np.mean(np.abs(pictures[0] - pictures[1])) > 5.0
+    logged = [text for _, text in read(rrd).texts("/log/diagnostics")]
+    assert any(":1  warning: W101" in text for text in logged)  # the check's warning, at its ";"
