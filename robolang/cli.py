@@ -341,6 +341,28 @@ def _cmd_check(args: argparse.Namespace) -> int:
 # ------------------------------------------------------------------------------ run
 
 
+_OUTPUTS = (("snapshot", ".png"), ("video", ".gif"), ("save", ".rrd"), ("report", ".json"),
+            ("trajectory", ".csv"))
+
+
+def _check_outputs(args: argparse.Namespace) -> None:
+    """Every output file option names a file of its kind in a folder that exists."""
+    from pathlib import Path
+
+    for name, suffix in _OUTPUTS:
+        value = getattr(args, name, None)
+        if not value:
+            continue
+        option = f"--{name}"
+        if not value.lower().endswith(suffix):
+            raise UsageError(f"{option} writes a {suffix} file, not {value}")
+        folder = Path(value).resolve().parent
+        if not folder.is_dir():
+            raise UsageError(f"{option} {value}: the folder {folder} does not exist")
+        if Path(value).is_dir():
+            raise UsageError(f"{option} {value}: it is a folder")
+
+
 def _cmd_run(args: argparse.Namespace) -> int:
     from pathlib import Path
 
@@ -360,11 +382,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
             f"{args.file}: cannot tell the language from the extension; use .al or .aml, or --dialect")
     if (args.snapshot or args.video) and args.backend != "bullet":
         raise UsageError("--snapshot and --video render the PyBullet scene: use --backend bullet")
-    for option, value, suffix in (("--snapshot", args.snapshot, ".png"), ("--video", args.video, ".gif"),
-                                  ("--save", args.save, ".rrd"), ("--report", args.report, ".json"),
-                                  ("--trajectory", args.trajectory, ".csv")):
-        if value and not value.lower().endswith(suffix):
-            raise UsageError(f"{option} writes a {suffix} file, not {value}")
+    _check_outputs(args)
     if args.camera is not None and not (args.camera[2] > 0 and all(math.isfinite(v) for v in args.camera)):
         raise UsageError("--camera YAW PITCH DISTANCE: the distance (mm) must be positive")
     if args.max_sim_time <= 0:
@@ -514,6 +532,7 @@ def _cmd_replay(args: argparse.Namespace) -> int:
     from robolang.runtime.run import make_backend
     from robolang.workcell.cell import CellError, load_cell
 
+    _check_outputs(args)
     try:
         cell = load_cell(args.cell)
     except CellError as exc:

@@ -97,7 +97,13 @@ class BulletBackend:
         if cell.table_height is not None:
             self._table(cell.table_height)
         for body in cell.bodies:
-            self._add_body(body)
+            try:
+                with quiet_stdout():  # PyBullet's own warnings; the failure is reported below
+                    self._add_body(body)
+            except p.error as exc:  # e.g. a mesh file PyBullet cannot read
+                self.close()
+                raise CellError(f"{cell.source}:{body.line}: body {body.name}: PyBullet cannot build it "
+                                f"({exc})") from None
         self.arms: dict[str, _Arm] = {}
         for name, spec in cell.arms.items():
             try:

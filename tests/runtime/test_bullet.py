@@ -211,3 +211,15 @@ def test_a_mesh_body_from_an_obj_file_is_felt(tmp_path: Path) -> None:
     assert r.status == "ok", r.message
     z = float(prints(r)[0].split()[0]) / 1000
     assert abs(z - 2 * INCH) < 1.5e-3  # stopped on the cube's top, not 1 in lower
+
+
+def test_a_mesh_pybullet_cannot_read_is_a_cell_error(tmp_path: Path) -> None:
+    from robolang.runtime.run import make_backend
+    from robolang.workcell.cell import CellError
+
+    (tmp_path / "bad.obj").write_text("garbage\n", encoding="utf-8")
+    (tmp_path / "cell.toml").write_text(
+        'length_unit = "in"\n[[arm]]\nname = "barm"\nrobot = "puma560"\ntool = { xyz = [0, 0, 5] }\n\n'
+        '[[body]]\nname = "blob"\nshape = "mesh"\nfile = "bad.obj"\n', encoding="utf-8")
+    with pytest.raises(CellError, match=r"cell.toml:7: body blob: PyBullet cannot build it"):
+        make_backend(load_cell(str(tmp_path / "cell.toml")), "bullet")
