@@ -1025,14 +1025,12 @@ class Executor:
             name, arguments = args
             proc = self.proc_by_name.get(str(name).lower())
             if proc is not None:
-                consts = tuple(ir.Const(0.0, t.DYNAMIC) for _ in proc.params)
-                return (yield from self._call_values(proc, list(arguments), env, e.span, consts))
+                return (yield from self._call_values(proc, list(arguments), env, e.span))
             return self._apply_builtin(e, "aml." + str(name).lower(), list(arguments), env)
         return self._apply(e, args, env)
 
-    def _call_values(
-        self, proc: ir.Procedure, values: list[Value], env: _Env, span: Span, _: tuple[ir.Expr, ...]
-    ) -> _Gen:
+    def _call_values(self, proc: ir.Procedure, values: list[Value], env: _Env, span: Span) -> _Gen:
+        """Call an AML SUBR through APPLY: its arguments are values already (by value)."""
         if len(values) != len(proc.params):
             raise RuntimeFailure(
                 "E715", f"{proc.name} takes {len(proc.params)} arguments, got {len(values)}", span

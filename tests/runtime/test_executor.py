@@ -380,3 +380,9 @@ def test_aml_joint_limit_is_reported_with_the_range() -> None:
     r = run_program_text("DMOVE(3, 30);\n", dialect="aml")
     assert r.diagnostics[0].code == "E701"
     assert "joint 3 would reach 1016.0 mm, range is 0…508.0 mm" in r.message
+
+
+def test_aml_apply_calls_a_subroutine_with_an_aggregate_of_arguments() -> None:
+    r = run_program_text("SQ: SUBR(X, Y); RETURN(X*X + Y); END;\nPRINT(APPLY($ SQ, <3, 1>));\n",
+                         dialect="aml")
+    assert prints(r) == ["10"]
