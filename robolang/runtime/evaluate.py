@@ -259,7 +259,7 @@ def evaluate(expr: ir.Expr, env: Mapping[int, Value] | None = None) -> Value:
     raise NeedsRobot(type(expr).__name__)
 
 
-def _replaced(aggregate: Value, indices: list[int], value: Value) -> Value:
+def replaced(aggregate: Value, indices: list[int], value: Value) -> Value:
     """``aggregate`` with the element at ``indices`` (1-based) replaced by ``value``."""
     if not indices:
         return value
@@ -267,7 +267,7 @@ def _replaced(aggregate: Value, indices: list[int], value: Value) -> Value:
     if not isinstance(aggregate, tuple) or not 1 <= k <= len(aggregate):
         raise EvaluationError(f"index {k} outside the aggregate")
     items = list(aggregate)
-    items[k - 1] = _replaced(items[k - 1], indices[1:], value)
+    items[k - 1] = replaced(items[k - 1], indices[1:], value)
     return tuple(items)
 
 
@@ -290,7 +290,7 @@ def assignments(program: ir.Program) -> dict[str, Value]:
                     if isinstance(stmt.target, ir.Element):
                         target = stmt.target.array
                         indices = [int(evaluate(i, env)) for i in stmt.target.indices]
-                        value = _replaced(env.get(target.uid), indices, value)
+                        value = replaced(env.get(target.uid), indices, value)
                     else:
                         target = stmt.target
                 except NeedsRobot:

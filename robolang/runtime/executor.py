@@ -36,7 +36,7 @@ from robolang.motion.cartesian import PathError, straight_line
 from robolang.motion.trajectory import Limits, Trajectory, TrajectoryError
 from robolang.recording.protocol import SAMPLE_RATE, ArmSample, Recorder
 from robolang.runtime.errors import ProgramAborted, RuntimeFailure
-from robolang.runtime.evaluate import FUNCTIONS, GLOBALS, EvaluationError
+from robolang.runtime.evaluate import FUNCTIONS, GLOBALS, EvaluationError, replaced
 from robolang.runtime.frames import FrameTree, Link
 from robolang.runtime.values import (
     ArrayValue,
@@ -823,13 +823,7 @@ class Executor:
     # ------------------------------------------------------------------ procedures
     def _call(self, uid: int, args: Sequence[ir.Expr], env: _Env, span: Span) -> _Gen:
         proc = self.procs[uid]
-        if env.depth >= self.options.max_depth:
-            raise RuntimeFailure(
-                "E708",
-                f"calls of {proc.name} nested more than {self.options.max_depth} deep",
-                span,
-                hint="a recursion without an end?",
-            )
+        self._check_depth(proc, env, span)
         store: dict[int, Value] = {}
         for param, arg in zip(proc.params, args, strict=False):
             if param.by_reference and isinstance(arg, ir.Var | ir.Element):
@@ -838,6 +832,19 @@ class Executor:
             else:
                 v = yield from self._evg(arg, env)
                 store[param.var.uid] = copy_value(v)
+        return (yield from self._enter(proc, store, env, span))
+
+    def _check_depth(self, proc: ir.Procedure, env: _Env, span: Span) -> None:
+        if env.depth >= self.options.max_depth:
+            raise RuntimeFailure(
+                "E708",
+                f"calls of {proc.name} nested more than {self.options.max_depth} deep",
+                span,
+                hint="a recursion without an end?",
+            )
+
+    def _enter(self, proc: ir.Procedure, store: dict[int, Value], env: _Env, span: Span) -> _Gen:
+        """Run ``proc``'s body in a new activation holding ``store`` (its parameters)."""
         callee = _Env({**env.stores, proc.uid: store}, env.depth + 1)
         callee.arm = env.arm
         try:
@@ -910,10 +917,8 @@ class Executor:
                 except IndexError as exc:
                     raise RuntimeFailure("E705", str(exc), self._last_span) from None
                 return
-            from robolang.runtime.evaluate import _replaced
-
             try:
-                slot.store[slot.uid] = _replaced(arr, list(slot.index), value)
+                slot.store[slot.uid] = replaced(arr, list(slot.index), value)
             except EvaluationError as exc:
                 raise RuntimeFailure("E705", str(exc), self._last_span) from None
             return
@@ -1035,17 +1040,9 @@ class Executor:
             raise RuntimeFailure(
                 "E715", f"{proc.name} takes {len(proc.params)} arguments, got {len(values)}", span
             )
-        if env.depth >= self.options.max_depth:
-            raise RuntimeFailure(
-                "E708", f"calls of {proc.name} nested more than {self.options.max_depth} deep", span
-            )
+        self._check_depth(proc, env, span)
         store = {p.var.uid: copy_value(v) for p, v in zip(proc.params, values, strict=True)}
-        callee = _Env({**env.stores, proc.uid: store}, env.depth + 1)
-        try:
-            yield from self._block(proc.body, callee)
-        except _Return as r:
-            return r.value
-        return None
+        return (yield from self._enter(proc, store, env, span))
 
     def _ev(self, e: ir.Expr, env: _Env) -> Value:
         tp = type(e)
@@ -1451,18 +1448,12 @@ class Executor:
         return motion
 
     def _speed_factor(self) -> float:
-        value = self._speed_factor_value()
-        return 1.0 if value is None else float(value)
-
-    def _speed_factor_value(self) -> Value:
-        uid = self._speed_factor_uid()
-        return None if uid is None else self.globals.get(uid)
-
-    def _speed_factor_uid(self) -> int | None:
+        """The SPEED_FACTOR variable (1 until the program assigns it)."""
         if not self._sf_known:
             self._sf_uid = _find_var_uid(self.program, "SPEED_FACTOR")
             self._sf_known = True
-        return self._sf_uid
+        value = None if self._sf_uid is None else self.globals.get(self._sf_uid)
+        return 1.0 if value is None else float(value)
 
     def _profile_limits(
         self, mv: ir.Move, robot: Robot, limits: Limits, env: _Env

@@ -48,17 +48,18 @@ def replay(log: JointLog, cell: Cell, world: Backend, path: Path, tick_hz: float
     # then the log, on the control-tick grid of its own times (so samples land where it has them)
     offset = ticks * dt
     first, last = round(float(log.times[0]) / dt), round(float(log.times[-1]) / dt)
+    sent: dict[str, np.ndarray] = {}
     for tick in range(first, last + 1):
         t_log = tick * dt
         for arm, q in log.joints.items():
-            target = np.array([np.interp(t_log, log.times, q[:, j]) for j in range(q.shape[1])])
-            world.command(arm, target)
+            sent[arm] = np.array([np.interp(t_log, log.times, q[:, j]) for j in range(q.shape[1])])
+            world.command(arm, sent[arm])
             world.command_gripper(arm, float(np.interp(t_log, log.times, log.grippers[arm])))
         world.step(dt)
         ticks += 1
         if recorder is not None and tick % decimation == 0:
-            arms = {a: ArmSample(world.joint_positions(a), world.joint_positions(a), world.wrench(a),
-                                 world.gripper(a)[0]) for a in log.joints}
+            arms = {a: ArmSample(world.joint_positions(a), sent[a], world.wrench(a), world.gripper(a)[0])
+                    for a in log.joints}
             recorder.sample(t_log + offset, ticks, arms, world.object_poses())
     sim_time = ticks * dt
     arms_out = {}
