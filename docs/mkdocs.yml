@@ -5,6 +5,9 @@ site_dir: site
 strict: true
 theme:
   name: mkdocs
+  highlightjs: false   # code is highlighted by Pygments (codehilite), which knows AL and AML
+extra_css:
+  - css/pygments.css
 nav:
   - Home: index.md
   - Spatial math: spatial-math.md
@@ -17,12 +20,15 @@ nav:
   - Running programs: execution.md
   - Simulation: simulation.md
   - Recordings and pictures: recordings.md
+  - REPL and teaching: repl.md
   - Command line: cli.md
 markdown_extensions:
   - toc:
       permalink: true
   - tables
   - fenced_code
+  - codehilite:
+      guess_lang: false
   - admonition
 validation:
   omitted_files: warn

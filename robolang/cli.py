@@ -363,6 +363,16 @@ def _check_outputs(args: argparse.Namespace) -> None:
             raise UsageError(f"{option} {value}: it is a folder")
 
 
+def _gui_wanted(args: argparse.Namespace) -> bool:
+    """--gui with the PyBullet backend where there is a display (else a note, and headless)."""
+    if not args.gui:
+        return False
+    if os.environ.get("DISPLAY") or sys.platform in ("darwin", "win32"):
+        return bool(args.backend == "bullet")
+    print("robolang: no display here; running headless", file=sys.stderr)
+    return False
+
+
 def _cmd_run(args: argparse.Namespace) -> int:
     from pathlib import Path
 
@@ -473,12 +483,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
                          answers=tuple(args.answer or ()), read_line=read_line if interactive else None,
                          progress=progress if live else None)
     try:
-        gui = False
-        if args.gui:
-            if os.environ.get("DISPLAY") or sys.platform in ("darwin", "win32"):
-                gui = args.backend == "bullet"
-            else:
-                print("robolang: no display here; running headless", file=sys.stderr)
+        gui = _gui_wanted(args)
         import signal
 
         from robolang.runtime.errors import Interrupted
@@ -521,6 +526,95 @@ def _cmd_run(args: argparse.Namespace) -> int:
     else:
         print(f"{args.file}: ok ({summary})", file=sys.stderr)
     return result.exit_code
+
+
+def _cmd_repl(args: argparse.Namespace) -> int:
+    import signal
+    from pathlib import Path
+
+    from robolang.repl.app import is_terminal, jog_mode, run_interactive, run_piped, stdin_lines
+    from robolang.repl.core import Repl
+    from robolang.runtime.errors import Interrupted
+    from robolang.runtime.executor import RunOptions
+    from robolang.runtime.run import DEFAULT_CELLS, with_robot
+    from robolang.session.session import Session, SessionError
+    from robolang.workcell.cell import CellError, load_cell
+
+    interactive = is_terminal(sys.stdin) and not args.script
+    if args.pace is not None and args.pace < 0:
+        raise UsageError("--pace must be 0 (as fast as possible) or positive")
+    pace = args.pace if args.pace is not None else (1.0 if interactive else 0.0)
+    if args.robot is not None:
+        _load_robot(args.robot)
+    try:
+        cell = load_cell(args.cell or DEFAULT_CELLS[args.dialect])
+        if args.robot is not None:
+            cell = with_robot(cell, args.robot)
+    except CellError as exc:
+        raise UsageError(str(exc)) from None
+    gui = _gui_wanted(args)
+
+    def write(text: str) -> None:
+        print(text, flush=True)
+
+    holder: list[Repl] = []
+
+    def guide(arm: str, joints: tuple[int, ...]) -> None:  # AML GUIDE: jog those joints, Enter confirms
+        session = holder[0].session
+        previous = session.arm
+        session.arm = arm
+        session.guide_joints(joints)
+        try:
+            jog_mode(session)
+        finally:
+            session.guide_joints(())
+            session.arm = previous
+
+    def read_line(prompt_text: str) -> str:
+        try:
+            return input()
+        except EOFError:
+            return ""
+
+    options = RunOptions(pace=pace, answers=tuple(args.answer or ()), max_sim_time=args.max_sim_time,
+                         read_line=read_line if interactive and not args.answer else None,
+                         guide=guide if interactive else None)
+    try:
+        session = Session(args.dialect, cell, args.backend, gui, options,
+                          on_event=lambda ev: holder[0].on_event(ev))
+    except SessionError as exc:
+        raise UsageError(str(exc)) from None
+    repl = Repl(session, write, jog_mode if interactive else None)
+    holder.append(repl)
+
+    def terminate(signum: int, _frame: object) -> None:
+        raise Interrupted(signum)
+
+    previous = signal.signal(signal.SIGTERM, terminate)
+    try:
+        if args.record:
+            try:
+                session.record(Path(args.record))
+            except SessionError as exc:
+                raise UsageError(str(exc)) from None
+        if args.script:
+            path = Path(args.script)
+            try:
+                text = path.read_text(encoding="utf-8-sig")
+            except (OSError, UnicodeDecodeError) as exc:
+                why = getattr(exc, "strerror", None) or exc
+                raise UsageError(f"cannot read {args.script}: {why}") from None
+            return run_piped(repl, text.splitlines(keepends=True), args.script, args.keep_going)
+        if interactive:
+            write(f"robolang {__version__} REPL: {args.dialect.upper()} in the cell '{cell.name}' "
+                  f"({args.backend}); :help for help, Ctrl-D to leave")
+            return run_interactive(repl)
+        return run_piped(repl, stdin_lines(), keep_going=args.keep_going)
+    except Interrupted as exc:
+        return 128 + exc.signum
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+        session.close()
 
 
 def _cmd_replay(args: argparse.Namespace) -> int:
@@ -623,6 +717,27 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--answer", action="append", metavar="TEXT",
                    help="the operator's answer to a PROMPT (repeat for several)")
     p.set_defaults(func=_cmd_run)
+
+    p = sub.add_parser("repl", help="interactive AL/AML: statements run at once; jog, teach and replay")
+    p.add_argument("script", metavar="SCRIPT", nargs="?",
+                   help="run this file as REPL input (meta commands allowed) instead of the terminal")
+    p.add_argument("--dialect", choices=("al", "aml"), default="al", help="the language (default al)")
+    p.add_argument("--cell", help="workcell name or .toml file (default: 'default' for AL, 'rs1' for AML)")
+    p.add_argument("--robot", help="replace the cell's first arm by this robot model")
+    p.add_argument("--backend", choices=("kinematic", "bullet"), default="bullet",
+                   help="bullet (PyBullet physics; the default) or kinematic (exact tracking)")
+    p.add_argument("--gui", action="store_true", help="bullet: open PyBullet's window (needs a display)")
+    p.add_argument("--record", metavar="FILE.rrd", help="record the session from the start (rerun)")
+    p.add_argument("--keep-going", action="store_true",
+                   help="a script goes on after an entry fails (exit code: the first failure's)")
+    p.add_argument("--pace", type=float, metavar="X",
+                   help="simulated seconds per wall second (default 1 on a terminal, 0 = as fast as "
+                        "possible for piped input)")
+    p.add_argument("--max-sim-time", type=_positive_float, default=3600.0, metavar="S",
+                   help="stop one input after S seconds of simulated time (default 3600)")
+    p.add_argument("--answer", action="append", metavar="TEXT",
+                   help="the operator's answer to a PROMPT (repeat for several)")
+    p.set_defaults(func=_cmd_repl)
 
     p = sub.add_parser("replay", help="play a joint log (run --trajectory) back on the simulated arms")
     p.add_argument("file", metavar="FILE.csv", help="a joint log written by robolang run --trajectory")

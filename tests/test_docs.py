@@ -8,7 +8,10 @@
 * ``al`` and ``aml`` blocks are checked: no errors and no warnings, unless the fence says which codes it
   expects (```` ```al errors=E301 ```` or ```` warns=W101 ````); ``file=NAME.al`` also writes the
   block to NAME.al next to the page's console commands (which run in a folder that holds a copy
-  of ``programs/``).
+  of ``programs/``);
+* ``repl`` blocks are REPL transcripts: the lines after an ``al>`` / ``...`` prompt are fed to
+  ``robolang repl --backend kinematic`` as piped input, and the other lines must be its output;
+* ``text jog-screen`` blocks are the jog mode's screen for the default cell as it starts.
 """
 
 from __future__ import annotations
@@ -26,7 +29,7 @@ from tests.conftest import REPO
 
 PAGES = sorted((REPO / "docs" / "pages").glob("*.md"))
 DOCUMENTS = [*PAGES, REPO / "README.md"]
-FENCE = re.compile(r"^```([\w-]*)([^\n]*)\n(.*?)^```", re.MULTILINE | re.DOTALL)
+FENCE = re.compile(r"^ *```([\w-]*)([^\n]*)\n(.*?)^ *```", re.MULTILINE | re.DOTALL)
 
 
 def _blocks(kind: str) -> list[tuple[str, int, str]]:
@@ -170,3 +173,38 @@ def test_every_diagnostic_code_is_documented() -> None:
         documented |= set(re.findall(r"^\| `([EW]\d{3})` \|", page, re.MULTILINE))
     assert used - documented == set(), "codes without a row in al-diagnostics.md"
     assert documented - used == set(), "documented codes that nothing emits"
+
+
+REPL = _blocks("repl")
+
+
+@pytest.mark.parametrize(("page", "line", "block"), REPL, ids=[f"{p}:{n}" for p, n, _ in REPL])
+def test_repl_transcripts_match(page: str, line: int, block: str, tmp_path: Path) -> None:
+    prompt = re.compile(r"^(al|aml)> |^\.\.\. ")
+    inputs = [prompt.sub("", text) for text in block.splitlines() if prompt.match(text)]
+    expected = [text for text in block.splitlines() if not prompt.match(text)]
+    _prepare_folder(page, tmp_path)
+    argv = ["repl", "--backend", "kinematic", "--keep-going"]
+    proc = subprocess.run([sys.executable, "-m", "robolang", *argv], input="\n".join(inputs) + "\n",
+                          capture_output=True, text=True, timeout=120, cwd=tmp_path)
+    got = (proc.stdout + proc.stderr).rstrip("\n").splitlines()
+    assert [g.rstrip() for g in got] == [e.rstrip() for e in expected], f"{page}:{line}: transcript differs"
+
+
+def test_jog_screens_match() -> None:
+    from robolang.repl.show import jog_status
+    from robolang.session.session import Session
+
+    screens = []
+    for page in DOCUMENTS:
+        text = page.read_text(encoding="utf-8")
+        for m in FENCE.finditer(text):
+            if m.group(1) == "text" and "jog-screen" in m.group(2):
+                screens.append("\n".join(x.strip() for x in m.group(3).splitlines()))
+    assert screens, "the REPL page shows the jog screen"
+    session = Session("al", "default", "kinematic")
+    try:
+        shown = "\n".join(x.strip() for x in jog_status(session, session.jog, "").splitlines())
+    finally:
+        session.close()
+    assert all(screen == shown for screen in screens)

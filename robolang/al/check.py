@@ -119,7 +119,7 @@ Symbol = VarSym | ConstSym | DeviceSym | UnitSym | ProcSym | LabelSym
 class Scope:
     """One level of names (keys are lower case)."""
 
-    kind: str  # "prelude" | "program" | "block" | "procedure"
+    kind: str  # "prelude" | "program" | "session" | "block" | "procedure"
     names: dict[str, Symbol] = field(default_factory=dict)
     implicit: list[VarSym] = field(default_factory=list)
 
@@ -232,6 +232,7 @@ class Checker(Reporter):
         # Variables whose open dimension was fixed after they were first referenced: the IR is
         # re-typed at the end so that each variable has one type throughout.
         self._refined: dict[int, VarSym] = {}
+        self._fresh: set[str] = set()  # names declared by the current REPL input
 
     # ---- scopes -----------------------------------------------------------------------
     def _prelude(self) -> Scope:
@@ -266,7 +267,7 @@ class Checker(Reporter):
 
     def _implicit_scope(self) -> Scope:
         for scope in reversed(self.scopes):
-            if scope.kind in ("program", "procedure"):
+            if scope.kind in ("program", "session", "procedure"):
                 return scope
         return self.scopes[-1]
 
@@ -275,6 +276,9 @@ class Checker(Reporter):
 
     def declare(self, scope: Scope, ident: n.Ident, sym: Symbol) -> None:
         old = scope.names.get(ident.key)
+        if scope.kind == "session" and ident.key not in self._fresh:
+            old = None  # at the REPL a new declaration replaces the old one (a fresh variable)
+        self._fresh.add(ident.key)
         if old is not None and not isinstance(old, UnitSym | ConstSym | DeviceSym):
             old_span = getattr(old, "span", None)
             notes = ((old_span, "first declared here"),) if isinstance(old_span, Span) else ()
@@ -326,6 +330,31 @@ class Checker(Reporter):
         )
         ok = not any(d.severity is Severity.ERROR for d in self.diagnostics)
         return CheckResult(result if ok else None, tuple(self.diagnostics))
+
+    # ---- interactive sessions ---------------------------------------------------------
+    def open_session(self) -> None:
+        """Keep one program-level scope open across inputs (the REPL; see :meth:`check_increment`)."""
+        self.scopes.append(Scope("session"))
+
+    def check_increment(self, program: n.Program) -> tuple[tuple[ir.Stmt, ...], tuple[ir.Procedure, ...]]:
+        """Check one more input of a session: its statements and the procedures it declares.
+
+        Names declared by earlier inputs stay visible; a name declared again replaces the old
+        one. The caller discards this checker (keeping a copy made before) if an error was
+        reported, so that a failed input leaves no trace.
+        """
+        scope = self.scopes[-1]
+        assert scope.kind == "session", "open_session() first"
+        self._fresh = set()
+        before_implicit, before_procs = len(scope.implicit), len(self.procedures)
+        body = self.block_body(program.body, scope)
+        declares = tuple(ir.Declare(v.ref(v.span), (), v.span) for v in scope.implicit[before_implicit:])
+        procedures = tuple(self.procedures[before_procs:])
+        if self._refined:
+            final = {uid: sym.type for uid, sym in self._refined.items()}
+            body, declares = _retype(body, final), _retype(declares, final)
+            procedures = _retype(procedures, final)
+        return declares + body, procedures
 
     # ---- blocks and declarations --------------------------------------------------------
     def _flatten(self, body: Sequence[n.Stmt]) -> list[n.Stmt]:
@@ -1887,6 +1916,12 @@ class Checker(Reporter):
                     hint,
                 )
             return ir.Apply(name.lower(), tup, t.FRAME if name == "FRAME" else t.TRANS, span)
+        if name == "INPUT":  # POINTY's teach read: the arm's hand frame as it is now
+            if not arity(1):
+                return ir.Const(0.0, t.ERROR, "", span)
+            if not (isinstance(args[0], ir.Device) and args[0].kind == "arm"):
+                return bad(0, "an arm (barm, yarm)")
+            return args[0]
         if name in ("POS", "ORIENT"):
             if not arity(1):
                 return ir.Const(0.0, t.ERROR, "", span)

@@ -104,6 +104,7 @@ FUNCTIONS: Mapping[str, str] = {
     "XCOMP": "XCOMP(VECTOR) → scalar (extension)",
     "YCOMP": "YCOMP(VECTOR) → scalar (extension)",
     "ZCOMP": "ZCOMP(VECTOR) → scalar (extension)",
+    "INPUT": "INPUT(arm) → FRAME (the arm's hand frame now: teaching, as in POINTY)",
     "FORCE": "FORCE(axis VECTOR) → force (wrist sensor along axis)",
     "TORQUE": "TORQUE(axis VECTOR) → torque (wrist sensor about axis)",
 }

@@ -111,6 +111,9 @@ class AmlChecker(Reporter):
         self.static_inits: list[ir.Stmt] = []
         # Variables ever assigned a monitor: an aggregate of them after MOVE's goals is guards.
         self.monitor_vars: set[int] = set()
+        #: a REPL session: names may be declared again (see check_increment)
+        self.session = False
+        self._fresh: set[str] = set()
 
     def _did_you_mean(self, word: str, candidates: Sequence[str]) -> str | None:
         return did_you_mean(word, candidates, n=2, show=lambda c: c.upper() if c.upper() in ROUTINES else c)
@@ -142,6 +145,9 @@ class AmlChecker(Reporter):
     def _declare(self, ident: n.Ident, static: bool) -> VarSym:
         scope = self.locals[-1] if self.locals else self.globals
         old = scope.names.get(ident.key)
+        if self.session and scope is self.globals and ident.key not in self._fresh:
+            old = None  # at the REPL a new declaration replaces the old one
+        self._fresh.add(ident.key)
         if isinstance(old, VarSym):
             self.error(
                 "E209", f"'{ident.name}' is declared twice", ident.span, notes=((old.span, "first here"),)
@@ -152,32 +158,43 @@ class AmlChecker(Reporter):
         return sym
 
     # ---- program ----------------------------------------------------------------------
-    def check(self, program: n.Program, files: Sequence[str]) -> AmlCheckResult:
-        for stmt in program.body:  # SUBRs may be called before they are defined
+    def _register_subrs(self, body: Sequence[n.Stmt]) -> None:
+        """Know every SUBR of ``body`` before checking it: they may be called before their definition."""
+        seen: set[str] = set()
+        for stmt in body:
             if isinstance(stmt, n.Subr):
-                if stmt.name.key in self.subrs:
+                key = stmt.name.key
+                if key in self.subrs and (not self.session or key in seen):
                     self.error(
                         "E209",
                         f"the SUBR '{stmt.name.name}' is defined twice",
                         stmt.name.span,
-                        notes=((self.subrs[stmt.name.key].span, "first here"),),
+                        notes=((self.subrs[key].span, "first here"),),
                     )
                     continue
+                seen.add(key)
                 if stmt.name.name.upper() in ROUTINES:
                     self.warn(
                         "W601",
                         f"the SUBR '{stmt.name.name}' hides AML's built-in {stmt.name.name.upper()}",
                         stmt.name.span,
                     )
-                self.subrs[stmt.name.key] = SubrSym(
+                self.subrs[key] = SubrSym(
                     stmt.name.name, next(self._uids), tuple(p.name for p in stmt.params), stmt.name.span
                 )
+
+    def _statements_and_subrs(self, body: Sequence[n.Stmt]) -> tuple[ir.Stmt, ...]:
+        self._register_subrs(body)
         # The classic layout defines SUBRs first and the data they use last: the main statements
         # are checked first, so every global is known when the SUBR bodies are.
-        body = self.body([s for s in program.body if not isinstance(s, n.Subr)])
-        for stmt in program.body:
+        checked = self.body([s for s in body if not isinstance(s, n.Subr)])
+        for stmt in body:
             if isinstance(stmt, n.Subr):
                 self.subr(stmt)
+        return checked
+
+    def check(self, program: n.Program, files: Sequence[str]) -> AmlCheckResult:
+        body = self._statements_and_subrs(program.body)
         implicit = tuple(ir.Declare(v.ref(v.span), (), v.span) for v in self.globals.implicit)
         result = ir.Program(
             "aml",
@@ -188,6 +205,19 @@ class AmlChecker(Reporter):
         )
         ok = not any(d.severity is Severity.ERROR for d in self.diagnostics)
         return AmlCheckResult(result if ok else None, tuple(self.diagnostics))
+
+    def check_increment(self, program: n.Program) -> tuple[tuple[ir.Stmt, ...], tuple[ir.Procedure, ...]]:
+        """Check one more input of a REPL session (set ``session`` first): statements and SUBRs.
+
+        Globals and SUBRs of earlier inputs stay known; defining one again replaces it. The
+        caller discards this checker (keeping a copy made before) when an error was reported.
+        """
+        self._fresh = set()
+        n_implicit, n_procs = len(self.globals.implicit), len(self.procedures)
+        n_static = len(self.static_inits)
+        body = self._statements_and_subrs(program.body)
+        implicit = tuple(ir.Declare(v.ref(v.span), (), v.span) for v in self.globals.implicit[n_implicit:])
+        return implicit + tuple(self.static_inits[n_static:]) + body, tuple(self.procedures[n_procs:])
 
     def body(self, stmts: Sequence[n.Stmt]) -> tuple[ir.Stmt, ...]:
         out: list[ir.Stmt] = []

@@ -20,6 +20,7 @@ Execution model (docs/pages/execution.md):
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Callable, Generator, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -85,6 +86,11 @@ class RunOptions:
     trace: bool = False
     #: called about once per simulated second with (sim time, the statement being run)
     progress: Callable[[float, Span], None] | None = None
+    #: pace the simulation: simulated seconds per wall-clock second (0: as fast as it goes).
+    #: The REPL runs at 1, so that Ctrl-C can stop a motion half-way and a GUI shows it live.
+    pace: float = 0.0
+    #: AML GUIDE(joints): the operator jogs (arm, 1-based joints; () = all) and confirms
+    guide: Callable[[str, tuple[int, ...]], None] | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -111,6 +117,17 @@ class RunResult:
     diagnostics: list[Diagnostic]
     arms: dict[str, dict[str, Any]] = field(default_factory=dict)
     objects: dict[str, FloatArray] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class StepResult:
+    """What one REPL input did: status as for a run, and the events it produced."""
+
+    status: str  # "ok" | "aborted" | "error" | "interrupted"
+    message: str
+    exit_code: int
+    diagnostics: tuple[Diagnostic, ...]
+    events: tuple[RunEvent, ...]
 
 
 # ---- waits ---------------------------------------------------------------------------
@@ -286,6 +303,12 @@ class Executor:
         self._commanded: dict[str, FloatArray] = {}
         self._ticks_per_s = max(1, round(self.options.tick_hz))
         self._progress_mark = 0
+        # runaway limits: for a program its whole run, for a REPL session each input
+        self._time_limit = self.options.max_sim_time
+        self._statement_limit = self.options.max_statements
+        self._session_env: _Env | None = None
+        self._pace_origin: tuple[float, float] | None = None
+        self._pace_last = 0.0
 
     # ------------------------------------------------------------------ running
     def run(self) -> RunResult:
@@ -296,20 +319,7 @@ class Executor:
         try:
             main = _Task(self._block(self.program.body, env, top=True), "main")
             self.tasks.append(main)
-            while True:
-                self._run_ready()
-                if main.done:
-                    break
-                self._advance()
-        except ProgramAborted as exc:
-            status, message, code = "aborted", exc.message, 3
-            self._event(exc.span, "abort", exc.message)
-            self._brake_all()
-        except RuntimeFailure as exc:
-            status, message, code = "error", exc.message, 3
-            diagnostics.append(exc.diagnostic())
-            self._event(exc.span, "error", f"error[{exc.code}]: {exc.message}")
-            self._brake_all()
+            status, message, code, diagnostics = self._drive(main)
         except KeyboardInterrupt as exc:  # SIGINT, or SIGTERM through the CLI's handler
             signum = getattr(exc, "signum", 2)
             status, message, code = "interrupted", f"interrupted by signal {signum}", 128 + signum
@@ -343,11 +353,162 @@ class Executor:
             dict(self.backend.object_poses()),
         )
 
+    def _drive(self, main: _Task) -> tuple[str, str, int, list[Diagnostic]]:
+        """Run the tasks until ``main`` ends; an ABORT or a run-time error stops the arms and is returned."""
+        try:
+            while True:
+                self._run_ready()
+                if main.done:
+                    return "ok", "", 0, []
+                self._advance()
+        except ProgramAborted as exc:
+            self._event(exc.span, "abort", exc.message)
+            self._brake_all()
+            return "aborted", exc.message, 3, []
+        except RuntimeFailure as exc:
+            self._event(exc.span, "error", f"error[{exc.code}]: {exc.message}")
+            self._brake_all()
+            return "error", exc.message, 3, [exc.diagnostic()]
+
     def _brake_all(self) -> None:
         """After an abort or error, arms in motion stop where they are (kinematic: at once)."""
         for m in self.motions:
             m.done = True
+            if self.arms[m.arm].motion is m:
+                self.arms[m.arm].motion = None
         self.motions.clear()
+
+    # ------------------------------------------------------------------ sessions
+    def open_session(self) -> None:
+        """Start a REPL session: inputs run one after another on this executor's world.
+
+        Variables, frames, affixments and monitors armed at the top level of an input persist
+        into the next inputs; tasks an input started (COBEGIN branches, monitor actions) end
+        with it, as they end with a program.
+        """
+        env = _Env({0: self.globals})
+        env.block_monitors = []
+        self._session_env = env
+
+    def run_increment(
+        self, body: Sequence[ir.Stmt], procedures: Sequence[ir.Procedure] = ()
+    ) -> StepResult:
+        """Run one checked REPL input to its end; never raises for run-time errors.
+
+        A run-time error or ABORT stops the arms where they are and is returned; Ctrl-C
+        (KeyboardInterrupt) decelerates every moving arm to rest within its limits first.
+        """
+        env = self._session_env
+        assert env is not None, "open_session() first"
+        self.program = ir.Program(self.program.dialect, self.program.body + tuple(body),
+                                  self.program.procedures + tuple(procedures), self.program.files,
+                                  self.program.span)
+        for proc in procedures:
+            self.procs[proc.uid] = proc
+            self.proc_by_name[proc.name.lower()] = proc
+        self._sf_known = False
+        self._call_cache.clear()
+        self._time_limit = self.t + self.options.max_sim_time
+        self._statement_limit = self.statements + self.options.max_statements
+        first_event = len(self.events)
+        main = _Task(self._session_body(body, env), "main")
+        self.tasks.append(main)
+        try:
+            status, message, code, diagnostics = self._drive(main)
+        except KeyboardInterrupt as exc:
+            self._decelerate()
+            if getattr(exc, "signum", 2) != 2:
+                raise  # SIGTERM ends the session (the REPL closes its recording)
+            status, message, code = "interrupted", "interrupted: the arms decelerated to rest", 130
+            diagnostics = []
+        finally:
+            for task in self.tasks:
+                task.gen.close()
+            self.tasks.clear()
+        return StepResult(status, message, code, tuple(diagnostics), tuple(self.events[first_event:]))
+
+    def _session_body(self, body: Sequence[ir.Stmt], env: _Env) -> _Gen:
+        for stmt in body:
+            yield from self._stmt(stmt, env)
+
+    def _decelerate(self) -> None:
+        """Bring every moving arm to rest within its limits (Ctrl-C at the REPL).
+
+        A second Ctrl-C stops the arms at once.
+        """
+        try:
+            for m in list(self.motions):
+                self._stop(m)
+            deadline = self.t + 10.0
+            while self.motions and self.t < deadline:
+                for task in self.tasks:
+                    task.wait = _Until(math.inf)  # nothing else runs meanwhile
+                self._advance_idle()
+        except (KeyboardInterrupt, RuntimeFailure):
+            pass
+        self._brake_all()
+        self.hands_moving.clear()
+
+    def _pace(self) -> None:
+        """Wait until the wall clock catches up with simulated time (see RunOptions.pace)."""
+        now = time.monotonic()
+        if self._pace_origin is None or now - self._pace_last > 0.25:  # a new start after idling
+            self._pace_origin = (now - self.dt / self.options.pace, self.t - self.dt)
+        self._pace_last = now
+        wall0, sim0 = self._pace_origin
+        delay = wall0 + (self.t - sim0) / self.options.pace - now
+        if delay > 0:
+            time.sleep(delay)
+            self._pace_last = time.monotonic()
+
+    def _tick(self, steps: int) -> None:
+        """Advance the clock by ``steps`` ticks: command every motion's setpoint, step, record."""
+        self.ticks += steps
+        self.t = self.ticks * self.dt
+        if self.options.pace > 0:
+            self._pace()
+        for m in self.motions:
+            q = self._setpoint(m)
+            self._commanded[m.arm] = q
+            self.backend.command(m.arm, q)
+        self.backend.step(steps * self.dt)
+        self._wrench.clear()
+        if self.recorder is not None and self.ticks % self._decimation == 0:
+            self._record()
+
+    def _advance_idle(self) -> None:
+        """One control tick with no statement running: the motions go on, monitors are not checked."""
+        self._tick(1)
+        for m in list(self.motions):
+            if self.t >= m.end - 1e-9:
+                self._finish(m)
+
+    def step_idle(self, seconds: float) -> None:
+        """Let simulated time pass with nothing running (the REPL's jog moves use this)."""
+        for _ in range(max(1, round(seconds / self.dt))):
+            self._advance_idle()
+
+    def command_arm(self, arm: str, q: FloatArray, speed: float = 1.0) -> None:
+        """Move ``arm`` to joints ``q`` along a smooth joint path at ``speed`` × its limits (a jog step)."""
+        robot = self.arms[arm].spec.robot
+        start = self.backend.joint_positions(arm)
+        traj = traj_mod.plan(np.stack([start, np.asarray(q, dtype=float)]), self._limits(robot, speed))
+        motion = _Motion(arm, traj, self.t, NO_SPAN, [], [])
+        self.motions.append(motion)
+        self.arms[arm].motion = motion
+        deadline = self.t + traj.duration + 1.0
+        while not motion.done and self.t < deadline:
+            self._advance_idle()
+        if not motion.done:
+            self._finish(motion)
+
+    def read_global(self, uid: int, name: str) -> Value:
+        """A program-level variable's value now (through the affixments); RuntimeFailure if it has none."""
+        return self._read_slot(Slot(self.globals, uid, name, (), id(self.globals)), NO_SPAN)
+
+    def reset_arm_state(self) -> None:
+        """Forget a failed input's motions (the REPL calls this after a jog fails)."""
+        self._brake_all()
 
     def _run_ready(self) -> None:
         progress = True
@@ -393,23 +554,15 @@ class Executor:
         if not self.motions and not self.hands_moving and not timers:
             self._deadlock(waits)
         steps = 1
-        if self.backend.exact and not self.hands_moving and not self._watching() and self.recorder is None:
+        if (self.backend.exact and not self.hands_moving and not self._watching() and self.recorder is None
+                and self.options.pace <= 0):
             goal = min([m.end for m in self.motions] + timers)
             steps = max(1, math.ceil((goal - self.t) / self.dt - 1e-6))
-        limit = self.options.max_sim_time
+        limit = self._time_limit
         if self.t + steps * self.dt > limit:  # do not jump far past the runaway limit
             steps = max(1, math.floor((limit - self.t) / self.dt + 1e-9) + 1)
         span = self._current_span()
-        self.ticks += steps
-        self.t = self.ticks * self.dt
-        for m in self.motions:
-            q = self._setpoint(m)
-            self._commanded[m.arm] = q
-            self.backend.command(m.arm, q)
-        self.backend.step(steps * self.dt)
-        self._wrench.clear()
-        if self.recorder is not None and self.ticks % self._decimation == 0:
-            self._record()
+        self._tick(steps)
         if self.options.progress is not None and self.ticks // self._ticks_per_s != self._progress_mark:
             self._progress_mark = self.ticks // self._ticks_per_s
             self.options.progress(self.t, self._current_span())
@@ -435,7 +588,7 @@ class Executor:
                 m.traj = traj_mod.stationary(m.centering.q)  # stay where CENTER brought the arm
                 m.centering = None
                 self._finish(m)
-        if self.t > self.options.max_sim_time:
+        if self.t > self._time_limit:
             raise RuntimeFailure(
                 "E711",
                 f"the program ran for more than {self.options.max_sim_time:g} s of simulated time",
@@ -512,7 +665,7 @@ class Executor:
     def _stmt(self, stmt: ir.Stmt, env: _Env) -> _Gen:
         self.statements += 1
         self._last_span = stmt.span
-        if self.statements > self.options.max_statements:
+        if self.statements > self._statement_limit:
             raise RuntimeFailure(
                 "E711",
                 f"the program executed more than {self.options.max_statements} statements",
@@ -572,7 +725,7 @@ class Executor:
 
     def _count(self, span: Span) -> None:
         self.statements += 1
-        if self.statements > self.options.max_statements:
+        if self.statements > self._statement_limit:
             raise RuntimeFailure(
                 "E711",
                 f"the program executed more than {self.options.max_statements} statements",
@@ -806,6 +959,10 @@ class Executor:
                     "E715", f"SPEED takes a fraction of the maximum speed in (0, 1], not {f}", s.args[0].span
                 )
             self.aml_speed = float(f)
+            return
+        if self.options.guide is not None:
+            joints = tuple(int(v) for v in (self._ev(a, env) for a in s.args) if isinstance(v, int | float))
+            self.options.guide(self._default_arm(), joints)
             return
         raise RuntimeFailure(
             "E712",

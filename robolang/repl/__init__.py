@@ -1,0 +1,1 @@
+"""The interactive REPL: terminal UI, piped scripts, jog mode, AL and AML highlighting."""
