@@ -236,12 +236,12 @@ class Robot:
         For N poses (N, 4, 4): ``(q, valid)`` arrays of shapes (N, S, n) and (N, S),
         vectorised (S = 8 for the PUMA); ``valid`` = exists and within the joint limits.
         """
-        from robolang.kinematics.ik.solve import solve, solve_all_batch
+        from robolang.kinematics.ik.solve import solve_all, solve_all_batch
 
         t = np.asarray(target, dtype=np.float64)
         if t.ndim == 3:
             return solve_all_batch(self, t)
-        return list(solve(self, t).solutions)
+        return solve_all(self, t)
 
     def config_of(self, q: FloatArray | Iterable[float]) -> ArmConfig:
         """The configuration indicators (ARM, ELBOW, WRIST) of joint values ``q``."""

@@ -2,13 +2,13 @@
 
 Targets: PUMA closed-form all solutions ≤ 30 µs per pose through the public single-pose
 API, ≥ 300k poses/s batched; numeric fallback ≤ 0.5 ms per pose warm-started.
-Prints medians of 7 repeats.
+Prints the best and the median of the repeats (this VM's speed wanders; see timing.py).
 """
 
 from __future__ import annotations
 
 import numpy as np
-from timing import median_seconds  # sibling module: run as a script
+from timing import best_and_median_seconds, median_seconds  # sibling module: run as a script
 
 import robolang
 from robolang.kinematics.ik.numeric import solve_numeric
@@ -26,17 +26,18 @@ def main() -> None:
         for t in few:
             puma.ik_all(t)
 
-    per_pose = median_seconds(singles) / len(few)
-    print(f"PUMA ik_all, one pose (all 8 solutions): {per_pose * 1e6:.1f} µs")  # noqa: T201
+    best, median = best_and_median_seconds(singles)
+    print(f"PUMA ik_all, one pose (all 8 solutions): best {best / len(few) * 1e6:.1f} µs, "  # noqa: T201
+          f"median {median / len(few) * 1e6:.1f} µs")
 
     def chosen() -> None:
         for t, q in zip(few, qs[:2000], strict=True):
             puma.ik(t, near=q)
 
     print(f"PUMA ik (choose nearest), one pose: {median_seconds(chosen) / len(few) * 1e6:.1f} µs")  # noqa: T201
-    batch = median_seconds(lambda: puma.ik_all(ts))
-    print(f"PUMA ik_all batched, 100k poses: {batch * 1e3:.0f} ms = "  # noqa: T201
-          f"{len(ts) / batch / 1e3:.0f}k poses/s")
+    best_b, median_b = best_and_median_seconds(lambda: puma.ik_all(ts), 7)
+    print(f"PUMA ik_all batched, 100k poses: best {best_b * 1e3:.0f} ms = "  # noqa: T201
+          f"{len(ts) / best_b / 1e3:.0f}k poses/s, median {len(ts) / median_b / 1e3:.0f}k poses/s")
     noise = rng.normal(0, 0.05, (200, 6))
     pairs = list(zip(ts[:200], qs[:200] + noise, strict=True))
 

@@ -48,7 +48,10 @@ class Candidates:
 
 
 def _wrap_pi(x: FloatArray) -> FloatArray:
-    return np.asarray((x + np.pi) % (2 * np.pi) - np.pi, dtype=np.float64)
+    """Angles in (−3π, 3π) into [−π, π) (as ``(x + π) mod 2π − π``, without the slow float mod)."""
+    x = np.asarray(x, dtype=np.float64)
+    y = np.where(x >= np.pi, x - 2 * np.pi, x)
+    return np.where(y < -np.pi, y + 2 * np.pi, y)
 
 
 def _require(cond: bool, what: str) -> None:
@@ -136,46 +139,62 @@ PUMA_CONFIGS = tuple(
 
 
 def puma_batch(g: PumaGeometry, tf: FloatArray) -> Candidates:
-    """All 8 PUMA branches (RIGHTY/LEFTY × ABOVE/BELOW × NOFLIP/FLIP) for poses (N, 4, 4)."""
+    """All 8 PUMA branches (RIGHTY/LEFTY × ABOVE/BELOW × NOFLIP/FLIP) for poses (N, 4, 4).
+
+    The equations of :func:`puma_fast.puma_wrapped`, one (N,) array per scalar: the wrist needs
+    only six entries of ³R₆ per branch, so they are computed alone (building the (N, 2, 2, 3, 3)
+    matrices and reading them back cost three quarters of the time).
+    """
     n = tf.shape[0]
-    rot = tf[:, :3, :3]
-    pw = tf[:, :3, 3] - g.d6 * tf[:, :3, 2]  # wrist centre
-    px, py, pz = pw[:, 0], pw[:, 1], pw[:, 2] - g.d1
+    r0 = [np.ascontiguousarray(tf[:, 0, j]) for j in range(3)]
+    r1 = [np.ascontiguousarray(tf[:, 1, j]) for j in range(3)]
+    r2 = [np.ascontiguousarray(tf[:, 2, j]) for j in range(3)]
+    px = tf[:, 0, 3] - g.d6 * r0[2]
+    py = tf[:, 1, 3] - g.d6 * r1[2]
+    pz = tf[:, 2, 3] - g.d6 * r2[2] - g.d1
     rho2 = px * px + py * py - g.d2 * g.d2
     rmag = np.sqrt(np.maximum(rho2, 0.0))
     big_l = g.forearm
-    arm = np.array([1.0, -1.0])  # RIGHTY, LEFTY
-    elbow = np.array([1.0, -1.0])  # ABOVE, BELOW
-    r = -arm[None, :] * rmag[:, None]  # (N, 2)
-    t1 = np.arctan2(py, px)[:, None] - np.arctan2(g.d2, r)
     w = -pz
-    cos_phi = (rmag**2 + w**2 - g.a2**2 - big_l**2) / (2 * g.a2 * big_l)
+    cos_phi = (rmag * rmag + w * w - g.a2 * g.a2 - big_l * big_l) / (2 * g.a2 * big_l)
     exists = (rho2 >= -REACH_EPS) & (np.abs(cos_phi) <= 1 + REACH_EPS)
     phi_mag = np.arccos(np.clip(cos_phi, -1.0, 1.0))
-    phi = -(elbow[None, None, :] * arm[None, :, None]) * phi_mag[:, None, None]  # (N, 2, 2)
-    rr = r[:, :, None]
-    t3 = phi + g.gamma
-    t2 = np.arctan2(w[:, None, None], rr) - np.arctan2(big_l * np.sin(phi),
-                                                       g.a2 + big_l * np.cos(phi))
-    t23 = t2 + t3
-    t1b = np.broadcast_to(t1[:, :, None], t2.shape)
-    # ⁰R₃ = R_z(θ1) · R_y(θ23) for this table, so ³R₆ = R_y(−θ23) · R_z(−θ1) · ⁰R₆
-    c1, s1 = np.cos(t1b)[..., None], np.sin(t1b)[..., None]
-    c23, s23 = np.cos(t23)[..., None], np.sin(t23)[..., None]
-    r0, r1, r2 = (rot[:, None, None, i, :] for i in range(3))
-    u0 = c1 * r0 + s1 * r1
-    u1 = -s1 * r0 + c1 * r1
-    v0 = c23 * u0 - s23 * r2
-    v2 = s23 * u0 + c23 * r2
-    r36 = np.stack([v0, np.broadcast_to(u1, v0.shape), v2], axis=-2)  # (N, 2, 2, 3, 3)
-    noflip, flip = wrist_zyz(r36)
+    base_angle = np.arctan2(py, px)
     q = np.empty((n, 2, 2, 2, 6))
-    for k, wrist in enumerate((noflip, flip)):
-        q[:, :, :, k, 0] = t1b
-        q[:, :, :, k, 1] = t2
-        q[:, :, :, k, 2] = t3
-        q[:, :, :, k, 3:] = wrist
-    q[..., :3] = _wrap_pi(q[..., :3])
+    for ai, arm in enumerate((1.0, -1.0)):  # RIGHTY, LEFTY
+        r = -arm * rmag
+        t1 = base_angle - np.arctan2(g.d2, r)
+        c1, s1 = np.cos(t1), np.sin(t1)
+        u0 = [c1 * r0[j] + s1 * r1[j] for j in range(3)]
+        u1 = [c1 * r1[j] - s1 * r0[j] for j in range(3)]
+        plane = np.arctan2(w, r)
+        t1w = _wrap_pi(t1)
+        for ei, elbow in enumerate((1.0, -1.0)):  # ABOVE, BELOW
+            phi = (-elbow * arm) * phi_mag
+            t3 = phi + g.gamma
+            t2 = plane - np.arctan2(big_l * np.sin(phi), g.a2 + big_l * np.cos(phi))
+            t23 = t2 + t3
+            c23, s23 = np.cos(t23), np.sin(t23)
+            v02 = c23 * u0[2] - s23 * r2[2]
+            v12 = u1[2]
+            v22 = s23 * u0[2] + c23 * r2[2]
+            s5 = np.hypot(v02, v12)
+            t5 = np.arctan2(s5, v22)
+            regular = s5 > WRIST_EPS
+            t4 = np.arctan2(v12, v02)
+            t6 = np.arctan2(s23 * u0[1] + c23 * r2[1], -(s23 * u0[0] + c23 * r2[0]))
+            if not regular.all():  # θ5 = 0 or π: only θ4 ± θ6 is defined; θ4 = 0
+                odd = ~regular
+                v00 = c23[odd] * u0[0][odd] - s23[odd] * r2[0][odd]
+                t4[odd] = 0.0
+                t6[odd] = np.where(v22[odd] > 0, np.arctan2(u1[0][odd], v00),
+                                   np.arctan2(u1[0][odd], u1[1][odd]))
+            out = q[:, ai, ei]
+            out[:, :, 0] = t1w[:, None]
+            out[:, :, 1] = _wrap_pi(t2)[:, None]
+            out[:, :, 2] = _wrap_pi(t3)[:, None]
+            out[:, 0, 3], out[:, 0, 4], out[:, 0, 5] = t4, t5, t6
+            out[:, 1, 3], out[:, 1, 4], out[:, 1, 5] = _wrap_pi(t4 + np.pi), -t5, _wrap_pi(t6 + np.pi)
     return Candidates(q.reshape(n, 8, 6), np.repeat(exists[:, None], 8, axis=1), PUMA_CONFIGS)
 
 

@@ -16,7 +16,7 @@ import numpy as np
 
 from robolang.kinematics.ik import closed_form as cf
 from robolang.kinematics.ik.numeric import MAX_ITERATIONS, RESTARTS, solve_numeric
-from robolang.kinematics.ik.puma_fast import puma_single
+from robolang.kinematics.ik.puma_fast import puma_wrapped
 from robolang.kinematics.ik.types import ArmConfig, IKResult, IKSolution, IKStatus
 from robolang.spatial.homogeneous import rigid_inverse
 from robolang.spatial.types import FloatArray
@@ -123,17 +123,26 @@ def _wrap_fast(q: tuple[float, ...] | list[float], table: list[tuple[float, floa
 
 def _fast_rigid(t: FloatArray) -> bool:
     """A cheap (pure-float) test that ``t`` is a rigid transform to 1e-6."""
+    return _rigid_rows(t) is not None
+
+
+def _rigid_rows(t: FloatArray) -> list[list[float]] | None:
+    """``t.tolist()`` when ``t`` is a rigid transform to 1e-6 (a pure-float test), else None.
+
+    None only means "not shown rigid here": the caller then validates properly (so huge
+    finite entries, which make the finiteness sum overflow, are merely slower).
+    """
     m = t.tolist() if isinstance(t, np.ndarray) and t.shape == (4, 4) else None
     if m is None or m[3] != [0.0, 0.0, 0.0, 1.0]:
-        return False
-    c = [[m[0][j], m[1][j], m[2][j]] for j in range(3)]
-    for i in range(3):
-        for j in range(i, 3):
-            dot = c[i][0] * c[j][0] + c[i][1] * c[j][1] + c[i][2] * c[j][2]
-            if abs(dot - (1.0 if i == j else 0.0)) > 1e-6:
-                return False
-    cross_z = c[0][0] * c[1][1] - c[0][1] * c[1][0]
-    return abs(cross_z - c[2][2]) < 1e-6 and all(math.isfinite(v) for v in m[0] + m[1] + m[2])
+        return None
+    (a, b, c, x), (d, e, f, y), (g, h, k, z) = m[0], m[1], m[2]
+    if not math.isfinite(a + b + c + d + e + f + g + h + k + x + y + z):
+        return None
+    if (abs(a * a + d * d + g * g - 1.0) > 1e-6 or abs(b * b + e * e + h * h - 1.0) > 1e-6
+            or abs(c * c + f * f + k * k - 1.0) > 1e-6 or abs(a * b + d * e + g * h) > 1e-6
+            or abs(a * c + d * f + g * k) > 1e-6 or abs(b * c + e * f + h * k) > 1e-6):
+        return None
+    return m if abs(a * e - d * b - k) < 1e-6 else None  # a right-handed frame: z = x × y
 
 
 # ------------------------------------------------------------------------------ candidates
@@ -178,9 +187,6 @@ def config_of(robot: Robot, q: FloatArray) -> ArmConfig:
 
 def _single_candidates(robot: Robot, tf: FloatArray) -> tuple[list[tuple[float, ...]], bool,
                                                               tuple[ArmConfig, ...]]:
-    if _solver(robot) == "puma560":
-        qs, exists = puma_single(_puma(robot), tf)
-        return qs, exists, cf.PUMA_CONFIGS
     c = candidates_batch(robot, tf[None])
     return [tuple(q) for q in c.q[0].tolist()], bool(c.exists[0].any()), c.configs
 
@@ -269,7 +275,8 @@ def solve(robot: Robot, target: FloatArray, config: ArmConfig | None = None,
           near: FloatArray | None = None, position_only: bool = False) -> IKResult:
     """Inverse kinematics of one world ← tool pose; see the module docstring."""
     t = np.asarray(target, dtype=np.float64)
-    if not _fast_rigid(t):
+    rows = _rigid_rows(t)
+    if rows is None:
         t = require_rigid_transform(t)  # raises with the reason (or passes a looser matrix)
     ref = _default_near(robot) if near is None else np.asarray(near, dtype=np.float64)
     if ref.shape != (robot.dof,):
@@ -279,6 +286,8 @@ def solve(robot: Robot, target: FloatArray, config: ArmConfig | None = None,
     solver = _solver(robot)
     if solver == "numeric" or (position_only and robot.dof >= 6):
         return _solve_numeric(robot, t, ref, position_only)
+    if solver == "puma560":
+        return _solve_puma(robot, t, ref, config, rows, position_only)
     tf = to_frame0_flange(robot, t)
     if solver == "planar2" and not position_only:
         q_pose = cf.planar2_full_pose(robot.rows, tf)
@@ -307,6 +316,52 @@ def solve(robot: Robot, target: FloatArray, config: ArmConfig | None = None,
         wq = np.array(values)
         sols.append(IKSolution(wq, cfg, inside))
         wrapped_all.append((wq, cfg, inside, dist))
+    return _select(robot, tf, ref, config, sols, wrapped_all, position_only)
+
+
+def _puma_raw(robot: Robot, t: FloatArray, ref: FloatArray, rows: list[list[float]] | None = None) -> tuple[
+        FloatArray, FloatArray, list[bool], list[float], bool]:
+    """The PUMA's 8 wrapped solutions of one world ← tool pose: (tf, q (8, 6), inside, d², exists).
+
+    ``rows`` is ``t.tolist()`` if the caller has it (used when there is no base or tool).
+    """
+    if rows is not None and robot.base_or_none() is None and robot.tool_or_none() is None:
+        tf, m = t, rows
+    else:
+        tf = to_frame0_flange(robot, t)
+        m = tf.tolist()
+    q, inside, dists, exists = puma_wrapped(_puma(robot), m, _joint_table(robot), ref.tolist())
+    return tf, np.array(q), inside, dists, exists
+
+
+def _solve_puma(robot: Robot, t: FloatArray, ref: FloatArray, config: ArmConfig | None,
+                rows: list[list[float]] | None, position_only: bool) -> IKResult:
+    tf, q, ins, dists, exists = _puma_raw(robot, t, ref, rows)
+    if not exists:
+        return IKResult(IKStatus.UNREACHABLE, None, None, _unreachable_message(robot, tf))
+    sols = list(map(IKSolution, q, cf.PUMA_CONFIGS, ins))
+    wrapped = [(q[k], cfg, ins[k], dists[k]) for k, cfg in enumerate(cf.PUMA_CONFIGS)]
+    return _select(robot, tf, ref, config, sols, wrapped, position_only)
+
+
+def solve_all(robot: Robot, target: FloatArray) -> list[IKSolution]:
+    """Every closed-form solution of one pose, wrapped toward the ready posture (ik_all)."""
+    t = np.asarray(target, dtype=np.float64)
+    if _solver(robot) != "puma560":
+        return list(solve(robot, t).solutions)
+    rows = _rigid_rows(t)
+    if rows is None:
+        t = require_rigid_transform(t)
+    _, q, inside, _, exists = _puma_raw(robot, t, _default_near(robot), rows)
+    if not exists:
+        return []
+    return list(map(IKSolution, q, cf.PUMA_CONFIGS, inside))
+
+
+def _select(robot: Robot, tf: FloatArray, ref: FloatArray, config: ArmConfig | None,
+            sols: list[IKSolution], wrapped_all: list[tuple[FloatArray, ArmConfig, bool, float]],
+            position_only: bool) -> IKResult:
+    """The solution the policy picks (see the module doc), or why there is none."""
     wanted = [w for w in wrapped_all if config is None or config.matches(w[1])]
     ok = [w for w in wanted if w[2]]
     if not ok:
@@ -399,6 +454,33 @@ def _solve_numeric(robot: Robot, t: FloatArray, ref: FloatArray, position_only: 
     return IKResult(IKStatus.OK, res.q, cfg, "", (sol,), res.residual, res.iterations)
 
 
+def wrap_principal_batch(q: FloatArray, robot: Robot, ref: FloatArray) -> tuple[FloatArray, np.ndarray]:
+    """:func:`wrap_into_limits` for principal angles (the solvers' output), in place and faster.
+
+    Per joint, only the 2π shifts of :func:`_joint_table` can land a principal angle in range,
+    so a joint with one shift (most of them) is a range test and the others pick the nearest
+    of two or three. Invalid rows keep their principal values, as the single-pose path does.
+    """
+    inside = np.ones(q.shape[:-1], dtype=bool)
+    for j, (lo, hi, shifts) in enumerate(_joint_table(robot)):
+        x = np.ascontiguousarray(q[..., j])  # strided columns make every operation 3x slower
+        if shifts is None or shifts == (0.0,):
+            inside &= (x >= lo) & (x <= hi)
+            continue
+        best = x.copy()
+        best_d = np.full(x.shape, np.inf)
+        for s in shifts:
+            v = x + s
+            d = np.abs(v - float(ref[j]))
+            d[(v < lo) | (v > hi)] = np.inf
+            better = d < best_d
+            np.copyto(best, v, where=better)
+            np.copyto(best_d, d, where=better)
+        inside &= best_d < np.inf
+        q[..., j] = best
+    return q, inside
+
+
 def solve_all_batch(robot: Robot, targets: FloatArray,
                     near: FloatArray | None = None) -> tuple[FloatArray, np.ndarray]:
     """Every closed-form solution of N poses: q (N, S, n) and valid (N, S) (exists, in limits)."""
@@ -406,5 +488,5 @@ def solve_all_batch(robot: Robot, targets: FloatArray,
     tf = to_frame0_flange(robot, ts)
     c = candidates_batch(robot, tf)
     ref = _default_near(robot) if near is None else np.asarray(near, dtype=np.float64)
-    q, inside = wrap_into_limits(c.q, robot, ref)
+    q, inside = wrap_principal_batch(np.array(c.q, dtype=np.float64), robot, ref)
     return q, c.exists & inside

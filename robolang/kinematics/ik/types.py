@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from enum import Enum
+from typing import NamedTuple
 
 from robolang.spatial.types import FloatArray
 
@@ -96,9 +97,12 @@ class IKStatus(Enum):
     NOT_CONVERGED = "not_converged"  # the numeric solver did not reach the tolerance
 
 
-@dataclass(frozen=True, slots=True)
-class IKSolution:
-    """One solution: joint values (SI), its indicators, and whether it is within limits."""
+class IKSolution(NamedTuple):
+    """One solution: joint values (SI), its indicators, and whether it is within limits.
+
+    A named tuple rather than a frozen dataclass: ``ik_all`` makes eight per pose, and a
+    frozen dataclass's ``__init__`` alone cost a quarter of the 30 µs budget.
+    """
 
     q: FloatArray
     config: ArmConfig
