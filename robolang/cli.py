@@ -373,7 +373,7 @@ def _gui_wanted(args: argparse.Namespace) -> bool:
     return False
 
 
-def _cmd_run(args: argparse.Namespace) -> int:
+def _cmd_run(args: argparse.Namespace, on_result: Any = None) -> int:
     from pathlib import Path
 
     from robolang.diagnostics import render_all
@@ -387,6 +387,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
     dialect = args.dialect or path.suffix.lower().lstrip(".")
     if path.is_dir():
         raise UsageError(f"cannot read {args.file}: it is a folder")
+    if dialect == "task":
+        return _run_task(args)
     if dialect not in ("al", "aml"):
         raise UsageError(
             f"{args.file}: cannot tell the language from the extension; use .al or .aml, or --dialect")
@@ -512,6 +514,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
     if shown[0]:
         print("\r" + " " * 100 + "\r", end="", file=sys.stderr, flush=True)
     write_report(report(result, args.file, args.backend, cell.name))
+    if on_result is not None:
+        on_result(result)
     if result.diagnostics:
         print(render_all(result.diagnostics, sources), file=sys.stderr)
     summary = f"{result.sim_time:.3f} s simulated, {result.statements} statements"
@@ -615,6 +619,175 @@ def _cmd_repl(args: argparse.Namespace) -> int:
     finally:
         signal.signal(signal.SIGTERM, previous)
         session.close()
+
+
+def _cmd_model(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from robolang.diagnostics import RobolangError, render_all
+    from robolang.source import SourceFile
+    from robolang.world.brep import brep
+    from robolang.world.gdp import build
+
+    path = Path(args.file)
+    if path.is_dir():
+        raise UsageError(f"cannot read {args.file}: it is a folder")
+    try:
+        source = SourceFile.read(path, args.file)
+    except FileNotFoundError:
+        raise UsageError(f"cannot read {args.file}: no such file") from None
+    except UnicodeDecodeError as exc:
+        raise UsageError(f"cannot read {args.file}: it is not UTF-8 text ({exc.reason})") from None
+    except OSError as exc:
+        raise UsageError(f"cannot read {args.file}: {exc.strerror or exc}") from None
+    if args.obj is not None and not Path(args.obj).is_dir():
+        raise UsageError(f"--obj {args.obj}: no such folder")
+    try:
+        model = build(source)
+    except RobolangError as exc:
+        print(render_all(exc.diagnostics, {source.name: source}), file=sys.stderr)
+        print(f"{args.file}: {len(exc.diagnostics)} error; no model", file=sys.stderr)
+        return EXIT_PROGRAM_ERROR
+    doc: dict[str, Any] = {"file": args.file, "length_unit": "mm", "solids": []}
+    lines = []
+    for name, solid in model.solids.items():
+        rep = brep(solid, name)
+        lo, hi = (v * 1000 for v in solid.bounds())
+        entry: dict[str, Any] = {
+            "name": name, "volume_mm3": round(solid.volume * 1e9, 4),
+            "surface_area_mm2": round(solid.surface_area * 1e6, 4),
+            "bounds_mm": [[round(float(v), 4) for v in lo], [round(float(v), 4) for v in hi]],
+            "faces": len(rep.faces), "edges": len(rep.edges), "vertices": len(rep.vertices),
+        }
+        lines.append(f"<<{name}>>  volume {solid.volume * 1e9:.1f} mm³, "
+                     f"area {solid.surface_area * 1e6:.1f} mm², "
+                     f"{len(rep.faces)} faces, {len(rep.edges)} edges, {len(rep.vertices)} vertices; "
+                     f"x {lo[0]:.1f}…{hi[0]:.1f} y {lo[1]:.1f}…{hi[1]:.1f} z {lo[2]:.1f}…{hi[2]:.1f} mm")
+        if args.faces:
+            entry["face_list"] = []
+            def num(v: float, digits: int) -> str:
+                text = f"{v:.{digits}f}"
+                return text[1:] if text.startswith("-") and float(text) == 0 else text
+
+            for face in rep.faces.values():
+                n, c = face.normal, face.centroid * 1000
+                merged = f" (with {', '.join(face.merged)})" if face.merged else ""
+                lines.append(f"  {face.name:<16} normal ({', '.join(num(v, 3) for v in n)})  "
+                             f"centroid ({', '.join(num(v, 2) for v in c)}) mm  "
+                             f"area {face.area * 1e6:.2f} mm²"
+                             f"{merged}")
+                entry["face_list"].append({
+                    "name": face.name, "normal": [round(float(v), 6) for v in n],
+                    "centroid_mm": [round(float(v), 4) for v in c], "area_mm2": round(face.area * 1e6, 4),
+                    "adjacent": rep.adjacent(face.name), "merged": list(face.merged)})
+        if args.obj is not None:
+            out = Path(args.obj) / f"{name}.obj"
+            verts, tris, _, _ = solid.mesh()
+            text = [f"# {name} from {args.file} (robolang model), millimetres"]
+            text += [f"v {x * 1000:.9g} {y * 1000:.9g} {z * 1000:.9g}" for x, y, z in verts]
+            text += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in tris]
+            out.write_text("\n".join(text) + "\n", encoding="utf-8")
+            entry["obj"] = str(out)
+        doc["solids"].append(entry)
+    if args.json:
+        print(json.dumps(doc, indent=2, ensure_ascii=False))
+    else:
+        procs = f"; procedures: {', '.join(model.procedures)}" if model.procedures else ""
+        count = len(model.solids)
+        print(f"{args.file}: {count} solid{'' if count == 1 else 's'}{procs}")
+        for line in lines:
+            print(line)
+    return EXIT_OK
+
+
+def _synthesize(path_text: str, cell_name: str | None) -> tuple[Any, int]:
+    """Parse and synthesise a task file: (Synthesis, exit code); prints its diagnostics."""
+    from pathlib import Path
+
+    from robolang.diagnostics import RobolangError, render_all
+    from robolang.source import SourceFile
+    from robolang.task.language import parse
+    from robolang.task.synth import synthesize
+    from robolang.workcell.cell import CellError, load_cell
+
+    path = Path(path_text)
+    if path.is_dir():
+        raise UsageError(f"cannot read {path_text}: it is a folder")
+    try:
+        source = SourceFile.read(path, path_text)
+    except FileNotFoundError:
+        raise UsageError(f"cannot read {path_text}: no such file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise UsageError(f"cannot read {path_text}: {getattr(exc, 'strerror', None) or exc}") from None
+    try:
+        cell = load_cell(cell_name) if cell_name else None
+    except CellError as exc:
+        raise UsageError(str(exc)) from None
+    try:
+        task = parse(source)
+        result = synthesize(task, cell, path.parent)
+    except RobolangError as exc:
+        print(render_all(exc.diagnostics, {source.name: source}), file=sys.stderr)
+        print(f"{path_text}: {len(exc.diagnostics)} error(s); nothing synthesised", file=sys.stderr)
+        return None, EXIT_PROGRAM_ERROR
+    if result.warnings:
+        print(render_all(result.warnings, {source.name: source}), file=sys.stderr)
+    return result, EXIT_OK
+
+
+def _cmd_synth(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    result, code = _synthesize(args.file, args.cell)
+    if result is None:
+        return code
+    for line in result.decisions:
+        print(f"  {line}", file=sys.stderr)
+    print(f"{args.file}: synthesised for the cell '{result.cell.name}' "
+          f"(planning {result.planning_seconds * 1000:.0f} ms)", file=sys.stderr)
+    if args.output:
+        try:
+            Path(args.output).write_text(result.program, encoding="utf-8")
+        except OSError as exc:
+            raise UsageError(f"cannot write {args.output}: {exc.strerror or exc}") from None
+    else:
+        print(result.program, end="")
+    return EXIT_OK
+
+
+def _run_task(args: argparse.Namespace) -> int:
+    """``robolang run FILE.task``: synthesise, run the AL, check the goal relations at the end."""
+    import tempfile
+    from pathlib import Path
+
+    from robolang.task.synth import check_state
+    from robolang.task.world import World
+
+    result, code = _synthesize(args.file, args.cell)
+    if result is None:
+        return code
+    folder = Path(tempfile.mkdtemp(prefix="robolang-task-"))
+    program = folder / (Path(args.file).stem + ".al")
+    program.write_text(result.program, encoding="utf-8")
+    args.file, args.cell, args.dialect = str(program), str(result.cell.source), "al"
+    captured: dict[str, Any] = {}
+    code = _cmd_run(args, on_result=lambda r: captured.setdefault("result", r))
+    run = captured.get("result")
+    if run is None or run.status != "ok":
+        return code
+    world = World(result.cell)
+    poses = dict(world.start)
+    poses.update(run.objects)
+    failed = 0
+    for goal in result.goals:
+        checks = check_state(world, goal, poses)
+        bad = [(rel, why) for rel, why in checks if why]
+        failed += len(bad)
+        held = len(checks) - len(bad)
+        print(f"goal {goal.name.text}: {held} of {len(checks)} relations hold", file=sys.stderr)
+        for rel, why in bad:
+            print(f"  ({rel.left.text} {rel.word} {rel.right.text}) does not: {why}", file=sys.stderr)
+    return EXIT_NO_SOLUTION if failed else code
 
 
 def _cmd_replay(args: argparse.Namespace) -> int:
@@ -738,6 +911,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--answer", action="append", metavar="TEXT",
                    help="the operator's answer to a PROMPT (repeat for several)")
     p.set_defaults(func=_cmd_repl)
+
+    p = sub.add_parser("model", help="build a GDP solid model: volumes, faces, edges (mm)")
+    p.add_argument("file", metavar="FILE.gdp", help="GDP file")
+    p.add_argument("--faces", action="store_true", help="list every face: normal, centroid, area")
+    p.add_argument("--json", action="store_true", help="JSON output (field names say their unit)")
+    p.add_argument("--obj", metavar="DIR", help="write each solid's mesh to DIR/NAME.obj (mm)")
+    p.set_defaults(func=_cmd_model)
+
+    p = sub.add_parser("synth", help="synthesise the AL program of a task-level file (.task)")
+    p.add_argument("file", metavar="FILE.task", help="task file: WORLD, STATEs, ACHIEVE / PLACE")
+    p.add_argument("-o", "--output", metavar="OUT.al", help="write the program there (default: stdout)")
+    p.add_argument("--cell", help="use this cell instead of the task's WORLD")
+    p.set_defaults(func=_cmd_synth)
 
     p = sub.add_parser("replay", help="play a joint log (run --trajectory) back on the simulated arms")
     p.add_argument("file", metavar="FILE.csv", help="a joint log written by robolang run --trajectory")

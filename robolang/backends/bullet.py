@@ -26,7 +26,14 @@ from pathlib import Path
 
 import numpy as np
 
-from robolang.backends.bullet_model import FINGER_JOINTS, SENSOR_JOINT, block_with_hole_mesh, gripper_urdf
+from robolang.backends.bullet_model import (
+    FINGER_JOINTS,
+    SENSOR_JOINT,
+    block_with_hole_mesh,
+    convex_parts,
+    gripper_urdf,
+    pieces_obj,
+)
 from robolang.backends.quiet import quiet_stdout
 from robolang.spatial.rotation import quaternion_xyzw
 from robolang.spatial.types import FloatArray
@@ -94,6 +101,7 @@ class BulletBackend:
         self.names: dict[int, str] = {}
         self.bodies: dict[str, int] = {}
         self.dynamic: dict[str, int] = {}
+        self._com: dict[str, FloatArray] = {}  # GDP bodies: the centre of mass in the solid's frame
         if cell.table_height is not None:
             self._table(cell.table_height)
         for body in cell.bodies:
@@ -159,6 +167,9 @@ class BulletBackend:
                                          physicsClientId=c)
             vis = p.createVisualShape(p.GEOM_MESH, fileName=body.mesh, meshScale=scale,
                                       rgbaColor=body.color, physicsClientId=c)
+        elif body.shape == "gdp":
+            self._add_gdp_body(body)
+            return
         elif body.shape == "sphere":
             col = p.createCollisionShape(p.GEOM_SPHERE, radius=sx / 2, physicsClientId=c)
             vis = p.createVisualShape(p.GEOM_SPHERE, radius=sx / 2, rgbaColor=body.color, physicsClientId=c)
@@ -173,6 +184,50 @@ class BulletBackend:
         self.bodies[body.name] = uid
         if body.mass > 0:
             self.dynamic[body.name] = uid
+
+    def _add_gdp_body(self, body: Body) -> None:
+        """A body modelled in GDP: its exact mesh to look at, and to collide with.
+
+        A static one collides as its exact triangles; a moving one as convex pieces (Bullet's
+        moving meshes must be convex): the solid's own when it is convex or a union of
+        primitives, else V-HACD's approximation. The PyBullet body's frame is the centre of
+        mass; object_poses reports the solid's own frame.
+        """
+        c = self.client
+        verts, tris, _, _ = body.solid.mesh()
+        com = np.array(body.com)
+        local = (verts - com).tolist()
+        indices = tris.reshape(-1).tolist()
+        vis = p.createVisualShape(p.GEOM_MESH, vertices=local, indices=indices, rgbaColor=body.color,
+                                  physicsClientId=c)
+        pieces = body.solid.convex_pieces()
+        if body.mass == 0 and pieces is None:
+            col = p.createCollisionShape(p.GEOM_MESH, vertices=local, indices=indices,
+                                         flags=p.GEOM_FORCE_CONCAVE_TRIMESH, physicsClientId=c)
+        else:
+            if pieces is None:  # after a difference or intersection: V-HACD's approximate parts
+                col = p.createCollisionShape(p.GEOM_MESH, fileName=str(convex_parts(verts - com, tris)),
+                                             physicsClientId=c)
+            else:  # exact: the solid's convex pieces, each collides as its hull
+                obj = pieces_obj([pc - com for pc in pieces])
+                col = p.createCollisionShape(p.GEOM_MESH, fileName=str(obj), physicsClientId=c)
+        at = body.pose.copy()
+        at[:3, 3] = body.pose[:3, :3] @ com + body.pose[:3, 3]
+        pos, orn = _pose(at)
+        uid = p.createMultiBody(body.mass, col, vis, pos, orn, physicsClientId=c)
+        if body.inertia is not None:
+            # the inertia about the centre of mass, from the exact mesh (the products of inertia
+            # are left out: PyBullet takes a diagonal; they vanish for symmetric parts)
+            p.changeDynamics(uid, -1, localInertiaDiagonal=list(body.inertia), physicsClientId=c)
+        # meshes collide with a rounding margin; Bullet's default (~1 mm) would hold a part
+        # visibly above the table (measured: 0.95 mm; with 0.1 mm, 0.05 mm like a box)
+        p.changeDynamics(uid, -1, collisionMargin=1e-4, physicsClientId=c)
+        self._contact(uid, body)
+        self.names[uid] = body.name
+        self.bodies[body.name] = uid
+        if body.mass > 0:
+            self.dynamic[body.name] = uid
+            self._com[body.name] = com
 
     def _contact(self, uid: int, body: Body) -> None:
         """A body's friction and, when the cell gives them, its soft-contact stiffness and damping."""
@@ -251,9 +306,15 @@ class BulletBackend:
         """See :meth:`attach`."""
 
     def object_poses(self) -> Mapping[str, FloatArray]:
-        """Poses of the cell's movable bodies."""
-        return {name: _matrix(*p.getBasePositionAndOrientation(uid, physicsClientId=self.client))
-                for name, uid in self.dynamic.items()}
+        """Poses of the cell's movable bodies (a GDP body's: of its solid's frame, not its COM)."""
+        out = {}
+        for name, uid in self.dynamic.items():
+            m = _matrix(*p.getBasePositionAndOrientation(uid, physicsClientId=self.client))
+            com = self._com.get(name)
+            if com is not None:
+                m[:3, 3] -= m[:3, :3] @ com
+            out[name] = m
+        return out
 
     def collisions(self) -> list[tuple[str, str]]:
         """Unexpected contacts: (arm link, other body) pairs touching after the last step."""

@@ -10,11 +10,14 @@ reach exactly to the tool point, so what they hold sits where the program's fram
 from __future__ import annotations
 
 import math
+import os
+from pathlib import Path
 
 import numpy as np
 
 from robolang.kinematics.robot import Robot
 from robolang.kinematics.urdf import _f, _inertial, _shape, _vec, matrix_to_xyz_rpy, to_urdf
+from robolang.spatial.types import FloatArray
 
 #: Gripper dimensions (m), documented choices of a small parallel-jaw hand.
 PALM_LENGTH = 0.025
@@ -143,3 +146,69 @@ def block_with_hole_mesh(size: tuple[float, float, float], hole: tuple[float, fl
         tris += [centre_floor, ring_floor[j], ring_floor[i]]  # hole bottom
         tris += [centre_bottom, out_bottom[i], out_bottom[j]]  # block bottom
     return verts, tris
+
+
+def _cache_folder() -> Path:
+    import tempfile
+
+    folder = Path(tempfile.gettempdir()) / "robolang-vhacd"
+    folder.mkdir(exist_ok=True)
+    return folder
+
+
+def _key(*arrays: np.ndarray) -> str:
+    import hashlib
+
+    h = hashlib.sha256()
+    for a in arrays:
+        h.update(np.ascontiguousarray(a).tobytes())
+    return h.hexdigest()[:20]
+
+
+def pieces_obj(pieces: list[FloatArray]) -> Path:
+    """An .obj with one object per convex piece (its points): PyBullet collides each as its hull."""
+    folder = _cache_folder()
+    out = folder / f"pieces-{_key(*pieces)}.obj"
+    if not out.is_file():
+        lines: list[str] = []
+        base = 1
+        for k, pts in enumerate(pieces):
+            lines.append(f"o piece{k}")
+            lines += [f"v {x:.12g} {y:.12g} {z:.12g}" for x, y, z in np.asarray(pts)]
+            n = len(pts)
+            # PyBullet needs faces to read a shape; a fan over the points is enough: each object
+            # becomes the convex hull of its vertices
+            lines += [f"f {base} {base + i} {base + i + 1}" for i in range(1, n - 1)]
+            base += n
+        tmp = folder / f"{out.stem}.{os.getpid()}.tmp"
+        tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")
+        tmp.replace(out)
+    return out
+
+
+def convex_parts(verts: FloatArray, tris: np.ndarray) -> Path:
+    """A V-HACD convex decomposition of a closed mesh, as an .obj PyBullet loads as one compound.
+
+    Cached by the mesh's bytes in the temp folder: V-HACD takes a second or two per part, and a
+    cell is loaded by every run.
+    """
+    key = _key(np.asarray(verts, dtype=np.float64), np.asarray(tris, dtype=np.int64))
+    folder = _cache_folder()
+    out = folder / f"{key}.obj"
+    if out.is_file():
+        return out
+    source = folder / f"{key}.in.obj"
+    lines = [f"v {x:.9g} {y:.9g} {z:.9g}" for x, y, z in np.asarray(verts)]
+    lines += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in np.asarray(tris)]
+    source.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    log = folder / f"{key}.log"
+    from robolang.backends.quiet import quiet_stdout
+
+    with quiet_stdout():  # V-HACD prints its progress from C
+        import pybullet as pb
+
+        tmp = folder / f"{key}.{os.getpid()}.obj"
+        pb.vhacd(str(source), str(tmp), str(log), resolution=200000, concavity=0.0005, maxNumVerticesPerCH=64)
+    tmp.replace(out)  # atomic: two processes may decompose at once
+    source.unlink(missing_ok=True)
+    return out

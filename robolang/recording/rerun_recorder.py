@@ -123,6 +123,9 @@ class RerunRecorder:
                 verts, tris = block_with_hole_mesh(body.size, body.hole)
                 shape = rr.Mesh3D(vertex_positions=verts, triangle_indices=np.array(tris).reshape(-1, 3),
                                   albedo_factor=color)
+            elif body.shape == "gdp" and body.solid is not None:
+                verts, tris, _, _ = body.solid.mesh()  # the solid's frame: where the pose puts it
+                shape = rr.Mesh3D(vertex_positions=verts, triangle_indices=tris, albedo_factor=color)
             else:
                 shape = rr.TextDocument(f"mesh body from {body.mesh}")
             self.rec.log(path, shape, static=True)

@@ -64,7 +64,7 @@ class Surface:
 
 
 #: Body shapes a cell can declare.
-SHAPES = ("box", "cylinder", "sphere", "block_with_hole", "mesh")
+SHAPES = ("box", "cylinder", "sphere", "block_with_hole", "mesh", "gdp")
 
 
 @dataclass(frozen=True)
@@ -94,6 +94,12 @@ class Body:
     concave: bool = False  # a static mesh collides as its triangles (True) or its convex hull
     color: tuple[float, float, float, float] = (0.6, 0.6, 0.65, 1.0)
     line: int = 0
+    #: a ``gdp`` body: its solid (robolang.world.solids.Solid; ``pose`` places the solid's own
+    #: frame), its centre of mass in that frame and its inertia about it (diagonal, kg·m²)
+    solid: Any = field(default=None, compare=False, repr=False)
+    com: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    inertia: tuple[float, float, float] | None = None
+    model: str = ""  # "file.gdp:Solid"
 
 
 @dataclass(frozen=True)
@@ -234,6 +240,8 @@ def _body(b: dict[str, Any], where: str, length: units.Unit, angle: units.Unit, 
         raise CellError(f"{where}: shape must be one of {', '.join(SHAPES)}, not {shape!r}")
     if shape == "mesh":
         return _mesh_body(b, where, length, angle, line, folder)
+    if shape == "gdp":
+        return _gdp_body(b, where, length, angle, line, folder)
     if "size" not in b:
         raise CellError(f"{where}: [[body]] needs 'size'")
     size = b["size"]
@@ -347,6 +355,20 @@ def _surface(s: dict[str, Any], where: str, length: units.Unit) -> Surface:
     )
 
 
+def _placed_colour(b: dict[str, Any], where: str, length: units.Unit,
+                   angle: units.Unit) -> tuple[FloatArray, tuple[float, float, float, float]]:
+    """A body's ``at`` (station ← body) and its ``color`` (RGBA, alpha 1 when left out)."""
+    try:
+        pose = placement(b.get("at"), length, angle, where, "at")
+    except RobotModelError as exc:
+        raise CellError(str(exc)) from None
+    color = b.get("color", [0.6, 0.6, 0.65, 1.0])
+    if not isinstance(color, list) or len(color) not in (3, 4):
+        raise CellError(f"{where}: color is [r, g, b] or [r, g, b, a] in 0…1")
+    c = [float(v) for v in color]
+    return pose, (c[0], c[1], c[2], c[3] if len(c) == 4 else 1.0)
+
+
 def _mesh_body(b: dict[str, Any], where: str, length: units.Unit, angle: units.Unit, line: int,
                folder: Path) -> Body:
     if "file" not in b:
@@ -357,16 +379,75 @@ def _mesh_body(b: dict[str, Any], where: str, length: units.Unit, angle: units.U
     scale = _number(b.get("scale", 1.0), where, "scale") * length.scale
     if scale <= 0:
         raise CellError(f"{where}: scale must be positive")
-    try:
-        pose = placement(b.get("at"), length, angle, where, "at")
-    except RobotModelError as exc:
-        raise CellError(str(exc)) from None
-    color = b.get("color", [0.6, 0.6, 0.65, 1.0])
-    rgba = (*(float(c) for c in color), *((1.0,) if len(color) == 3 else ()))
+    pose, rgba = _placed_colour(b, where, length, angle)
     return Body(str(b["name"]).lower(), "mesh", (scale, scale, scale), pose,
                 mass=_number(b.get("mass", 0.0), where, "mass"),
                 friction=_number(b.get("friction", 0.8), where, "friction"),
                 color=rgba, mesh=str(mesh), concave=bool(b.get("concave", False)), line=line)
+
+
+def _gdp_body(b: dict[str, Any], where: str, length: units.Unit, angle: units.Unit, line: int,
+              folder: Path) -> Body:
+    """A body modelled in GDP.
+
+    ``file`` (next to the cell), ``solid`` (its name there), and its ``mass`` (kg) or
+    ``density`` (kg/m³; neither: static).
+    """
+    from robolang.diagnostics import RobolangError
+    from robolang.world.mass import mass_properties
+
+    for key in ("file", "solid"):
+        if key not in b:
+            raise CellError(f"{where}: a gdp body needs file = \"model.gdp\" and solid = \"Name\"")
+    path = (folder / str(b["file"])).resolve()
+    try:
+        model = _gdp_models(path)
+    except FileNotFoundError:
+        raise CellError(f"{where}: the GDP file {b['file']!r} does not exist ({path})") from None
+    except RobolangError as exc:
+        d = exc.diagnostics[0]
+        raise CellError(f"{where}: {d.span.file}:{d.span.line}:{d.span.column}: {d.message}") from None
+    try:
+        solid = model.solid(str(b["solid"]))
+    except KeyError as exc:
+        raise CellError(f"{where}: {exc.args[0]}") from None
+    if "mass" in b and "density" in b:
+        raise CellError(f"{where}: give the mass or the density, not both")
+    mass = _number(b.get("mass", 0.0), where, "mass")
+    props = None
+    if "density" in b:
+        props = mass_properties(solid, density=_number(b["density"], where, "density"))
+    elif mass > 0:
+        props = mass_properties(solid, mass=mass)
+    pose, rgba = _placed_colour(b, where, length, angle)
+    lo, hi = solid.bounds()
+    size = tuple(float(v) for v in hi - lo)
+    com = (0.0, 0.0, 0.0) if props is None else tuple(float(v) for v in props.centre)
+    inertia = None if props is None else tuple(float(v) for v in props.inertia.diagonal())
+    stiffness = b.get("stiffness_N_per_mm")
+    damping = b.get("damping_N_s_per_mm")
+    return Body(str(b["name"]).lower(), "gdp", (size[0], size[1], size[2]), pose,
+                mass=0.0 if props is None else props.mass,
+                friction=_number(b.get("friction", 0.8), where, "friction"),
+                stiffness=None if stiffness is None else _number(stiffness, where, "stiffness") * 1e3,
+                damping=None if damping is None else _number(damping, where, "damping") * 1e3,
+                color=rgba, concave=props is None, line=line, solid=solid,
+                com=(com[0], com[1], com[2]),
+                inertia=None if inertia is None else (inertia[0], inertia[1], inertia[2]),
+                model=f"{path.name}:{b['solid']}")
+
+
+_GDP_CACHE: dict[tuple[Path, float], Any] = {}
+
+
+def _gdp_models(path: Path) -> Any:
+    """The model a GDP file builds (read once per process and modification time)."""
+    from robolang.world.gdp import build_file
+
+    key = (path, path.stat().st_mtime)
+    if key not in _GDP_CACHE:
+        _GDP_CACHE[key] = build_file(path)
+    return _GDP_CACHE[key]
 
 
 def station_point(t: FloatArray) -> tuple[float, float, float]:

@@ -1,0 +1,1 @@
+"""Task-level programming: world states as relations, task statements, and synthesis of AL programs."""

@@ -1,0 +1,190 @@
+"""The task-level language: source → Lark tree → task statements (see docs/pages/task-level.md).
+
+A task file names its world (a workcell whose objects are modelled in GDP), describes world
+states as relations between the objects' features — ``STATE B: (Bloque1_cara1 AGAINST Mesa)
+(Bloque2_cara1 AGAINST Bloque1_cara3);`` — and asks for them (``ACHIEVE B;``) or states tasks
+(``PLACE x ON y …;``, ``DRIVE IN …;``). Syntax errors are E920 diagnostics.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from pathlib import Path
+
+from lark import Lark, Token, Tree
+from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+
+from robolang.diagnostics import Diagnostic, RobolangError, error, warning
+from robolang.frontend import load_grammar
+from robolang.source import SourceFile, Span
+
+KEYWORDS = frozenset("WORLD STATE ACHIEVE FROM PLACE ON SUCH THAT IS ALIGNED WITH DRIVE IN AT TORQUE USING "
+                     "AGAINST EQ".split())
+
+
+@functools.cache
+def task_parser() -> Lark:
+    """The LALR parser for task files, built once per process."""
+    return load_grammar("task", KEYWORDS, ("start",))
+
+
+@dataclass(frozen=True)
+class Name:
+    """A name as written, with its place."""
+
+    text: str
+    span: Span
+
+
+@dataclass(frozen=True)
+class Relation:
+    """``(left WORD right)``: AGAINST, ON, ALIGNED or IN."""
+
+    left: Name
+    word: str
+    right: Name
+    span: Span
+
+
+@dataclass(frozen=True)
+class State:
+    """``STATE name: relations;``."""
+
+    name: Name
+    relations: tuple[Relation, ...]
+    span: Span
+
+
+@dataclass(frozen=True)
+class Achieve:
+    """``ACHIEVE goal [FROM start];``: from the world as it is (or as state ``start`` says)."""
+
+    goal: Name
+    start: Name | None
+    span: Span
+
+
+@dataclass(frozen=True)
+class Place:
+    """``PLACE obj ON support [SUCH THAT feature IS ALIGNED WITH feature];``."""
+
+    obj: Name
+    support: Name
+    aligned: tuple[Name, Name] | None
+    span: Span
+
+
+@dataclass(frozen=True)
+class Drive:
+    """``DRIVE IN obj AT feature SUCH THAT TORQUE IS EQ amount unit USING tool;``."""
+
+    obj: Name
+    at: Name
+    torque: float
+    unit: Name
+    tool: Name
+    span: Span
+
+
+Statement = Achieve | Place | Drive
+
+
+@dataclass(frozen=True)
+class TaskFile:
+    """A parsed task file: its world, its states by name, its statements in order."""
+
+    world: Name | None
+    states: dict[str, State]
+    statements: tuple[Statement, ...]
+    source: SourceFile
+    warnings: tuple[Diagnostic, ...] = ()
+
+
+def _span(source: SourceFile, node: Tree[Token] | Token) -> Span:
+    if isinstance(node, Token):
+        line, col = node.line or 1, node.column or 1
+        return Span(source.name, line, col, node.end_line or line, node.end_column or col + 1)
+    m = node.meta
+    if getattr(m, "empty", True):
+        return source.end_span()
+    return Span(source.name, m.line, m.column, m.end_line, m.end_column)
+
+
+def _syntax(exc: UnexpectedInput, source: SourceFile) -> Diagnostic:
+    if isinstance(exc, UnexpectedCharacters):
+        span = Span(source.name, exc.line or 1, exc.column or 1, exc.line or 1, (exc.column or 1) + 1)
+        ch = source.text[exc.pos_in_stream] if exc.pos_in_stream is not None else "?"
+        return error("E920", f"unexpected character {ch!r}", span,
+                     hint="task files name features with letters, digits and _; comments start with --")
+    if isinstance(exc, UnexpectedToken) and exc.token.type != "$END":
+        tok = exc.token
+        span = _span(source, tok)
+        want = sorted(exc.accepts or exc.expected)
+        readable = {"SEMICOLON": "';'", "NAME": "a name", "LPAR": "'('", "RPAR": "')'", "COLON": "':'",
+                    "STRING": "a quoted cell name", "NUMBER": "a number"}
+        shown = [readable.get(w, w) for w in want][:6]
+        return error("E920", f"unexpected '{tok}' here", span,
+                     f"expected {' or '.join(shown)}" if shown else None)
+    return error("E920", "the file ends in the middle of a statement", source.end_span(),
+                 hint="a ';' missing?")
+
+
+def parse(source: SourceFile) -> TaskFile:
+    """Parse a task file; raises RobolangError (E920, E921) for syntax errors and repeated names."""
+    try:
+        tree = task_parser().parse(source.text, start="start")
+    except UnexpectedInput as exc:
+        raise RobolangError([_syntax(exc, source)]) from None
+    world: Name | None = None
+    states: dict[str, State] = {}
+    statements: list[Statement] = []
+    warnings: list[Diagnostic] = []
+
+    def name(tok: Token) -> Name:
+        return Name(str(tok), _span(source, tok))
+
+    for item in tree.children:
+        assert isinstance(item, Tree)
+        toks = [c for c in item.children if isinstance(c, Token) and c.type in ("NAME", "STRING")]
+        if item.data == "world":
+            if world is not None:
+                raise RobolangError([error("E921", "a task file names one WORLD", _span(source, item))])
+            world = Name(str(toks[0])[1:-1], _span(source, toks[0]))
+        elif item.data == "state":
+            relations = []
+            for rel in item.children:
+                if isinstance(rel, Tree) and rel.data == "relation":
+                    left, word_tree, right = rel.children
+                    assert isinstance(left, Token) and isinstance(right, Token)
+                    assert isinstance(word_tree, Tree)
+                    word = str(word_tree.children[0]).upper()
+                    relations.append(Relation(name(left), word, name(right), _span(source, rel)))
+            st = State(name(toks[0]), tuple(relations), _span(source, item))
+            key = st.name.text.lower()
+            if key in states:
+                raise RobolangError([error("E921", f"the state {st.name.text} is described twice",
+                                           st.name.span, notes=((states[key].name.span, "first here"),))])
+            states[key] = st
+        elif item.data == "achieve":
+            statements.append(Achieve(name(toks[0]), name(toks[1]) if len(toks) > 1 else None,
+                                      _span(source, item)))
+        elif item.data == "place":
+            aligned = (name(toks[2]), name(toks[3])) if len(toks) == 4 else None
+            statements.append(Place(name(toks[0]), name(toks[1]), aligned, _span(source, item)))
+        elif item.data == "drive":
+            amount = next(c for c in item.children if isinstance(c, Tree) and c.data == "amount")
+            digits = [str(t) for t in amount.children if isinstance(t, Token)]
+            value = float(digits[0] + ("." + digits[1] if len(digits) > 1 else ""))
+            if len(digits) > 1:
+                warnings.append(warning("W920",
+                                        f"'{digits[0]},{digits[1]}' read as {value:g} (a decimal comma)",
+                                        _span(source, amount), hint=f"write {digits[0]}.{digits[1]}"))
+            obj, at, unit, tool = toks
+            statements.append(Drive(name(obj), name(at), value, name(unit), name(tool), _span(source, item)))
+    return TaskFile(world, states, tuple(statements), source, tuple(warnings))
+
+
+def parse_file(path: Path) -> TaskFile:
+    """Read and parse a task file; raises OSError if unreadable."""
+    return parse(SourceFile.read(path))

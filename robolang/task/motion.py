@@ -1,0 +1,215 @@
+"""Motion planning for synthesis: collision checks in PyBullet, free paths with OMPL.
+
+A :class:`Probe` is a second, never-stepped PyBullet world of the cell: the planner puts the
+arm at a configuration and the objects where the plan has them (the held one in the hand) and
+asks PyBullet for contacts closer than a margin. Free motion is first tried as the straight
+joint path (checked every degree); when that collides, OMPL's RRT-Connect searches the joint
+space with the same check, and OMPL's simplifier shortens the path (shortcutting and
+smoothing). The result is a list of via configurations.
+"""
+
+from __future__ import annotations
+
+import gc
+import itertools
+import math
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from robolang.backends.bullet import BulletBackend
+from robolang.backends.quiet import quiet_stdout
+
+with quiet_stdout():
+    import pybullet as p
+from robolang.spatial.rotation import quaternion_xyzw
+from robolang.spatial.types import FloatArray
+from robolang.workcell.cell import Cell
+
+#: Clearance the planner keeps between the arm (and what it holds) and everything else (m).
+MARGIN = 0.01
+#: Joint-space resolution of the collision checks along a path (rad).
+STEP = math.radians(1.0)
+#: OMPL's random seed (set once per process, before its first random number).
+SEED = 20261214
+_SEEDED = False
+
+
+class PlanningError(Exception):
+    """No collision-free path was found (the message says between what and why)."""
+
+
+@dataclass(frozen=True)
+class Path:
+    """A planned free motion: configurations from start to goal, how it was found, the time taken."""
+
+    waypoints: tuple[FloatArray, ...]
+    method: str  # "straight" | "RRT-Connect"
+    seconds: float
+
+
+class Probe:
+    """A PyBullet copy of the cell for collision queries (see the module doc); close it after."""
+
+    def __init__(self, cell: Cell, arm: str) -> None:
+        self.world = BulletBackend(cell)
+        self.arm = self.world.arms[arm]
+        self.c = self.world.client
+        self.held: tuple[int, FloatArray] | None = None  # (body uid, tool ← object)
+        self.ignore: set[int] = set()
+
+    def close(self) -> None:
+        """Disconnect."""
+        self.world.close()
+
+    def place_objects(self, poses: Mapping[str, FloatArray]) -> None:
+        """Put the movable objects at ``poses`` (solid frames)."""
+        for name, pose in poses.items():
+            uid = self.world.dynamic.get(name)
+            if uid is None:
+                continue
+            com = self.world._com.get(name)
+            at = pose.copy()
+            if com is not None:
+                at[:3, 3] = pose[:3, :3] @ com + pose[:3, 3]
+            p.resetBasePositionAndOrientation(uid, at[:3, 3].tolist(), quaternion_xyzw(at[:3, :3]),
+                                              physicsClientId=self.c)
+
+    def hold(self, name: str | None, tool_to_obj: FloatArray | None = None) -> None:
+        """Carry object ``name`` (at ``tool_to_obj`` from the tool) in the checks, or nothing."""
+        if name is None:
+            self.held = None
+            return
+        assert tool_to_obj is not None
+        self.held = (self.world.dynamic[name], tool_to_obj)
+
+    def _set(self, q: FloatArray, opening: float) -> None:
+        for j, v in zip(self.arm.joints, q, strict=True):
+            p.resetJointState(self.arm.uid, j, float(v), physicsClientId=self.c)
+        for f in self.arm.fingers:
+            p.resetJointState(self.arm.uid, f, opening / 2, physicsClientId=self.c)
+        if self.held is not None:
+            uid, rel = self.held
+            pose = self.arm.robot.fk(q) @ rel
+            name = self.world.names[uid]
+            com = self.world._com.get(name)
+            if com is not None:
+                pose = pose.copy()
+                pose[:3, 3] = pose[:3, :3] @ com + pose[:3, 3]
+            p.resetBasePositionAndOrientation(uid, pose[:3, 3].tolist(), quaternion_xyzw(pose[:3, :3]),
+                                              physicsClientId=self.c)
+
+    def collides(self, q: FloatArray, opening: float, ignore: str | None = None) -> str | None:
+        """What the arm (or the held object) would touch at ``q``, or None when it is clear.
+
+        ``ignore`` names an object left out (the one about to be grasped).
+        """
+        self._set(q, opening)
+        held = self.held[0] if self.held is not None else None
+        for uid, name in self.world.names.items():
+            if uid == self.arm.uid or uid == held or name == ignore:
+                continue
+            if p.getClosestPoints(self.arm.uid, uid, MARGIN, physicsClientId=self.c):
+                return f"the arm would touch {name}"
+            if held is not None and p.getClosestPoints(held, uid, MARGIN / 2, physicsClientId=self.c):
+                return f"the held {self.world.names[held]} would touch {name}"
+        return None
+
+    def segment_clear(self, a: FloatArray, b: FloatArray, opening: float) -> str | None:
+        """The first collision along the straight joint path a → b, or None."""
+        n = max(1, math.ceil(float(np.max(np.abs(b - a))) / STEP))
+        for k in range(n + 1):
+            why = self.collides(a + (b - a) * (k / n), opening)
+            if why is not None:
+                return why
+        return None
+
+
+def free_path(probe: Probe, start: FloatArray, goal: FloatArray, opening: float,
+              time_limit: float = 2.0) -> Path:
+    """A collision-free joint path start → goal (see the module doc); PlanningError if none."""
+    t0 = time.perf_counter()
+    for q, what in ((start, "start"), (goal, "goal")):
+        why = probe.collides(q, opening)
+        if why is not None:
+            raise PlanningError(f"the {what} of the free motion is not clear: {why}")
+    if probe.segment_clear(start, goal, opening) is None:
+        return Path((start, goal), "straight", time.perf_counter() - t0)
+    waypoints = _rrt_connect(probe, start, goal, opening, time_limit)
+    return Path(tuple(waypoints), "RRT-Connect", time.perf_counter() - t0)
+
+
+def _rrt_connect(probe: Probe, start: FloatArray, goal: FloatArray, opening: float,
+                 time_limit: float) -> list[FloatArray]:
+    from ompl import base as ob, geometric as og, util as ou
+
+    ou.setLogLevel(ou.LogLevel.LOG_NONE)
+    global _SEEDED
+    if not _SEEDED:  # one fixed seed per process: the same task synthesises the same program
+        ou.RNG.setSeed(SEED)
+        _SEEDED = True
+    robot = probe.arm.robot
+    n = robot.dof
+    space = ob.RealVectorStateSpace(n)
+    bounds = ob.RealVectorBounds(n)
+    for i, j in enumerate(robot.joints):
+        bounds.setLow(i, float(j.lower))
+        bounds.setHigh(i, float(j.upper))
+    space.setBounds(bounds)
+    setup = og.SimpleSetup(space)
+
+    def valid(state: object) -> bool:
+        q = np.array([state[i] for i in range(n)])  # type: ignore[index]
+        return probe.collides(q, opening) is None
+
+    setup.setStateValidityChecker(valid)
+    info = setup.getSpaceInformation()
+    info.setStateValidityCheckingResolution(STEP / (space.getMaximumExtent() or 1.0))
+    a, b = space.allocState(), space.allocState()
+    for i in range(n):
+        a[i], b[i] = float(start[i]), float(goal[i])
+    setup.setStartAndGoalStates(a, b)
+    setup.setPlanner(og.RRTConnect(info))
+    deadline = time.perf_counter() + time_limit
+    why = "no path"
+    try:
+        setup.setup()
+        info.setStateValidityCheckingResolution(STEP / 2 / (space.getMaximumExtent() or 1.0))
+        for _attempt in range(3):  # RRT-Connect is randomised: a path that fails our check is retried
+            left = deadline - time.perf_counter()
+            if left <= 0:
+                break
+            setup.clear()
+            solved = setup.solve(left)
+            if not solved or not setup.haveExactSolutionPath():
+                why = f"no collision-free path found in {time_limit:g} s (RRT-Connect)"
+                continue
+            raw = _states(setup.getSolutionPath(), n)
+            setup.simplifySolution()
+            for candidate in (_states(setup.getSolutionPath(), n), raw):
+                # OMPL checks motions at its own resolution; ours is the one the run needs
+                blocked = next((w for u, v in itertools.pairwise(candidate)
+                                if (w := probe.segment_clear(u, v, opening)) is not None), None)
+                if blocked is None:
+                    return candidate
+                why = f"the planned path is not clear: {blocked}"
+    finally:
+        del setup, space, bounds, a, b, info
+        gc.collect()  # OMPL's bindings complain at exit about objects still alive
+    raise PlanningError(why)
+
+
+def _states(path: object, n: int) -> list[FloatArray]:
+    count = path.getStateCount()  # type: ignore[attr-defined]
+    return [np.array([path.getState(k)[i] for i in range(n)]) for k in range(count)]  # type: ignore[attr-defined]
+
+
+def densify(waypoints: Sequence[FloatArray], step: float = math.radians(10.0)) -> list[FloatArray]:
+    """Intermediate configurations every ``step`` along a path (for MOVE … VIA …)."""
+    out = [waypoints[0]]
+    for a, b in itertools.pairwise(waypoints):
+        n = max(1, math.ceil(float(np.max(np.abs(b - a))) / step))
+        out += [a + (b - a) * (k / n) for k in range(1, n + 1)]
+    return out

@@ -1,0 +1,465 @@
+"""GDP, the solid modelling language: source → Lark tree → solids (see docs/pages/world-modelling.md).
+
+A GDP file holds PL/I-style procedures and top-level statements. ``CALL SOLID(kind, <<name>>,
+dimensions…)`` makes a primitive, ``CALL MERGE(<<a>>, <<b>>, union|intersection|difference)``
+combines two solids into the first (the second is used up), ``TRANSLATE``, ``ROTATE`` and
+``SCALE`` move one, ``COMPLEMENT`` marks one as its complement (usable only where the result is
+bounded: intersected with, or subtracted from, a solid). ``CALL P(args)`` runs a procedure.
+Solid names are global; what exists when the file ends is the model. Lengths are millimetres,
+angles degrees (the seed's units). Every mistake is a Diagnostic (E9xx) with its place.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from lark import Lark, Token, Tree
+from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+
+from robolang.diagnostics import Diagnostic, RobolangError, error
+from robolang.frontend import did_you_mean, load_grammar
+from robolang.source import SourceFile, Span
+from robolang.world import solids as sd
+from robolang.world.solids import Solid, SolidError
+
+KEYWORDS = frozenset({"PROCEDURE", "END", "DECLARE", "CALL", "RETURN", "FLOAT", "FIXED", "INTEGER",
+                      "BINARY", "DECIMAL"})
+OPERATIONS = {"UNION": "union", "UNIÓN": "union", "UNION_": "union",
+              "INTERSECTION": "intersection", "INTERSECCION": "intersection", "INTERSECCIÓN": "intersection",
+              "DIFFERENCE": "difference", "DIFERENCIA": "difference"}
+AXES = ("X", "Y", "Z")
+#: Built-in procedures (upper case) and their usage, for messages.
+BUILTINS = {
+    "SOLID": "SOLID(kind, <<name>>, dimensions…): CUBO/CUBOID (dx, dy, dz) or CUBE (side), "
+             "CYLIND (length, radius[, facets]), CONE (length, radius[, facets[, top radius]]), "
+             "SPHERE (radius[, facets]), WEDGE (dx, dy, dz); mm",
+    "MERGE": "MERGE(<<a>>, <<b>>, union|intersection|difference[, <<result>>])",
+    "TRANSLATE": "TRANSLATE(<<a>>, dx, dy, dz) (mm)",
+    "ROTATE": "ROTATE(<<a>>, X|Y|Z, angle) (degrees, about the origin)",
+    "SCALE": "SCALE(<<a>>, s) or SCALE(<<a>>, sx, sy, sz)",
+    "COMPLEMENT": "COMPLEMENT(<<a>>): a stands for everything but a",
+}
+ALIASES = {"TRASLADAR": "TRANSLATE", "TRASLACION": "TRANSLATE", "ROTAR": "ROTATE", "GIRAR": "ROTATE",
+           "ESCALAR": "SCALE", "COMPLEMENTO": "COMPLEMENT", "SOLIDO": "SOLID", "UNIR": "MERGE"}
+MAX_DEPTH = 100
+MM = 1e-3
+
+
+@functools.cache
+def gdp_parser() -> Lark:
+    """The LALR parser for GDP, built once per process."""
+    return load_grammar("gdp", KEYWORDS, ("start",))
+
+
+@dataclass(frozen=True)
+class Model:
+    """What a GDP file builds: its solids by name (in the order made) and its procedures."""
+
+    solids: dict[str, Solid]
+    procedures: tuple[str, ...] = ()
+    sources: dict[str, SourceFile] = field(default_factory=dict)
+
+    def solid(self, name: str) -> Solid:
+        """The solid ``name`` (case-insensitive); KeyError naming those there are."""
+        for key, s in self.solids.items():
+            if key.lower() == name.lower():
+                return s
+        raise KeyError(f"no solid <<{name}>> (the model has: {', '.join(self.solids) or 'none'})")
+
+
+@dataclass
+class _Proc:
+    name: str
+    params: list[str]
+    body: list[Tree[Token]]
+    span: Span
+
+
+class _Fail(Exception):
+    def __init__(self, diagnostic: Diagnostic) -> None:
+        self.diagnostic = diagnostic
+
+
+@dataclass(frozen=True)
+class _SolidArg:
+    name: str
+    span: Span
+
+
+@dataclass(frozen=True)
+class _Word:
+    """A bare name given as an argument: a variable's value, or a kind / operation / axis word."""
+
+    name: str
+    value: float | None
+    span: Span
+    declared: bool = False  # DECLAREd (or a parameter) but without a value
+    hint: str | None = None
+
+class _Interpreter:
+    def __init__(self, source: SourceFile) -> None:
+        self.source = source
+        self.solids: dict[str, Solid] = {}
+        self.complemented: set[str] = set()
+        self.procs: dict[str, _Proc] = {}
+        self.depth = 0
+
+    # ---- places ----------------------------------------------------------------------
+    def span(self, node: Tree[Token] | Token) -> Span:
+        if isinstance(node, Token):
+            line, col = node.line or 1, node.column or 1
+            return Span(self.source.name, line, col, node.end_line or line, node.end_column or col + 1)
+        meta = node.meta
+        if getattr(meta, "empty", True):
+            return self.source.end_span()
+        return Span(self.source.name, meta.line, meta.column, meta.end_line, meta.end_column)
+
+    def fail(self, code: str, message: str, span: Span, hint: str | None = None) -> _Fail:
+        return _Fail(error(code, message, span, hint))
+
+    # ---- program ---------------------------------------------------------------------
+    def run(self, tree: Tree[Token]) -> None:
+        items = list(tree.children)
+        for item in items:  # procedures may be called before they are defined
+            if isinstance(item, Tree) and item.data == "procedure":
+                self.define(item)
+        env: dict[str, float] = {}
+        for item in items:
+            if isinstance(item, Tree) and item.data != "procedure":
+                self.stmt(item, env)
+
+    def define(self, node: Tree[Token]) -> None:
+        name_tok = node.children[0]
+        assert isinstance(name_tok, Token)
+        params: list[str] = []
+        body: list[Tree[Token]] = []
+        end_name: Token | None = None
+        for child in node.children[1:]:
+            if isinstance(child, Tree) and child.data == "params":
+                params = [str(t) for t in child.children if isinstance(t, Token) and t.type == "NAME"]
+            elif isinstance(child, Tree):
+                body.append(child)
+            elif isinstance(child, Token) and child.type == "NAME":
+                end_name = child
+        key = str(name_tok).upper()
+        if end_name is not None and str(end_name).upper() != key:
+            raise self.fail("E909", f"END {end_name} closes the procedure {name_tok}", self.span(end_name),
+                            hint=f"write END {name_tok};")
+        if key in self.procs:
+            raise self.fail("E909", f"the procedure {name_tok} is defined twice", self.span(name_tok))
+        if key in BUILTINS or key in ALIASES:
+            raise self.fail("E909", f"{name_tok} is a built-in procedure of GDP; choose another name",
+                            self.span(name_tok))
+        self.procs[key] = _Proc(str(name_tok), params, body, self.span(name_tok))
+
+    def stmt(self, node: Tree[Token], env: dict[str, float]) -> bool:
+        """Run one statement; False when it was RETURN."""
+        kind = node.data
+        if kind in ("declare", "empty"):
+            for child in node.children:
+                if isinstance(child, Tree) and child.data == "decl_name":
+                    env.setdefault(str(child.children[0]).lower(), math.nan)
+            return True
+        if kind == "assign":
+            name, value = node.children
+            env[str(name).lower()] = self.number(value, env)
+            return True
+        if kind == "return_stmt":
+            return False
+        if kind == "call":
+            self.call(node, env)
+            return True
+        raise AssertionError(kind)
+
+    # ---- expressions -------------------------------------------------------------------
+    def number(self, node: Tree[Token] | Token, env: dict[str, float]) -> float:
+        if isinstance(node, Token):  # pragma: no cover - the grammar wraps atoms
+            return float(node)
+        kind = node.data
+        if kind == "number":
+            return float(str(node.children[0]))
+        if kind == "name":
+            tok = node.children[0]
+            key = str(tok).lower()
+            if key not in env:
+                hint = did_you_mean(str(tok), env) or "a procedure's parameters and DECLAREd names are known"
+                raise self.fail("E901", f"unknown name '{tok}'", self.span(tok), hint)
+            value = env[key]
+            if math.isnan(value):
+                valued = [k for k, v in env.items() if not math.isnan(v)]
+                raise self.fail("E901", f"'{tok}' is declared but has no value", self.span(tok),
+                                hint=did_you_mean(str(tok), valued) or f"give it one: {tok} = …;")
+            return value
+        if kind == "string":
+            raise self.fail("E904", "a string is not a number", self.span(node))
+        if kind == "solid_ref":
+            raise self.fail("E904", "a solid is not a number here", self.span(node))
+        args = [self.number(c, env) for c in node.children if isinstance(c, Tree)]
+        try:
+            if kind == "neg":
+                return -args[0]
+            if kind == "add":
+                return args[0] + args[1]
+            if kind == "sub":
+                return args[0] - args[1]
+            if kind == "mul":
+                return args[0] * args[1]
+            if kind == "div":
+                return args[0] / args[1]
+            if kind == "pow":
+                return float(args[0] ** args[1])
+        except (ZeroDivisionError, OverflowError) as exc:
+            raise self.fail("E904", f"cannot compute this: {exc}", self.span(node)) from None
+        if len(args) == 1:  # unary plus
+            return args[0]
+        raise AssertionError(kind)
+
+    def argument(self, node: Tree[Token], env: dict[str, float]) -> float | _SolidArg | _Word:
+        if node.data == "solid_ref":
+            tok = node.children[0]
+            return _SolidArg(str(tok), self.span(node))
+        if node.data == "name":
+            tok = node.children[0]
+            key = str(tok).lower()
+            value = env.get(key)
+            valued = [k for k, v in env.items() if not math.isnan(v)]
+            return _Word(str(tok), None if value is None or math.isnan(value) else value, self.span(tok),
+                         declared=value is not None and math.isnan(value),
+                         hint=did_you_mean(str(tok), valued))
+        return self.number(node, env)
+
+    # ---- calls ---------------------------------------------------------------------------
+    def call(self, node: Tree[Token], env: dict[str, float]) -> None:
+        name_tok = node.children[1]
+        assert isinstance(name_tok, Token)
+        args = [self.argument(c, env) for c in node.children[2:] if isinstance(c, Tree)]
+        key = str(name_tok).upper()
+        key = ALIASES.get(key, key)
+        span = self.span(node)
+        if key in self.procs:
+            self.user_call(self.procs[key], args, span)
+            return
+        handler: Callable[[list[Any], Span], None] | None = {
+            "SOLID": self.b_solid, "MERGE": self.b_merge, "TRANSLATE": self.b_translate,
+            "ROTATE": self.b_rotate, "SCALE": self.b_scale, "COMPLEMENT": self.b_complement,
+        }.get(key)
+        if handler is None:
+            known = [*BUILTINS, *(p.name for p in self.procs.values())]
+            raise self.fail("E902", f"unknown procedure '{name_tok}'", self.span(name_tok),
+                            did_you_mean(str(name_tok), known))
+        try:
+            handler(args, span)
+        except SolidError as exc:
+            raise self.fail("E906", str(exc), span) from None
+
+    def user_call(self, proc: _Proc, args: list[Any], span: Span) -> None:
+        if len(args) != len(proc.params):
+            raise self.fail("E903", f"{proc.name} takes {len(proc.params)} argument(s), not {len(args)}",
+                            span, hint=f"{proc.name}({', '.join(proc.params)})")
+        values: dict[str, float] = {}
+        for param, arg in zip(proc.params, args, strict=True):
+            values[param.lower()] = self.as_number(arg, f"{proc.name}'s {param}")
+        self.depth += 1
+        if self.depth > MAX_DEPTH:
+            raise self.fail("E908", f"procedures call one another more than {MAX_DEPTH} deep", span)
+        try:
+            for stmt in proc.body:
+                if not self.stmt(stmt, values):
+                    break
+        finally:
+            self.depth -= 1
+
+    # ---- argument checks -------------------------------------------------------------------
+    def as_number(self, arg: Any, what: str) -> float:
+        if isinstance(arg, float | int):
+            return float(arg)
+        if isinstance(arg, _Word) and arg.value is not None:
+            return arg.value
+        if isinstance(arg, _Word) and arg.declared:
+            raise self.fail("E901", f"'{arg.name}' is declared but has no value ({what} must be a number)",
+                            arg.span, arg.hint)
+        if isinstance(arg, _Word):
+            raise self.fail("E901", f"unknown name '{arg.name}' ({what} must be a number)", arg.span,
+                            arg.hint)
+        raise self.fail("E904", f"{what} must be a number, not a solid", arg.span)
+
+    def as_solid(self, arg: Any, what: str, must_exist: bool = True) -> str:
+        if not isinstance(arg, _SolidArg):
+            span = getattr(arg, "span", self.source.end_span())
+            shown = arg.name if isinstance(arg, _Word) else arg
+            raise self.fail("E904", f"{what} must be a solid written <<name>>, not {shown}", span,
+                            hint=f"write <<{shown}>>" if isinstance(arg, _Word) else None)
+        if must_exist and arg.name not in self.solids:
+            hint = did_you_mean(arg.name, self.solids) or (
+                f"the model has: {', '.join('<<' + n + '>>' for n in self.solids)}" if self.solids
+                else "make it first with CALL SOLID(…)")
+            raise self.fail("E905", f"there is no solid <<{arg.name}>>", arg.span, hint)
+        return arg.name
+
+    def word(self, arg: Any, table: Sequence[str] | dict[str, str], what: str) -> str:
+        if isinstance(arg, _Word) and arg.name.upper() in table:
+            found = arg.name.upper()
+            return table[found] if isinstance(table, dict) else found
+        shown = arg.name if isinstance(arg, _Word) else getattr(arg, "name", arg)
+        choices = sorted(set(table.values()) if isinstance(table, dict) else table)
+        raise self.fail("E904", f"{what} must be one of {', '.join(choices)}, not {shown}",
+                        getattr(arg, "span", self.source.end_span()))
+
+    def arity(self, args: list[Any], low: int, high: int, name: str, span: Span) -> None:
+        if not low <= len(args) <= high:
+            want = str(low) if low == high else f"{low} to {high}"
+            raise self.fail("E903", f"{name} takes {want} arguments, not {len(args)}", span, BUILTINS[name])
+
+    # ---- built-ins -------------------------------------------------------------------------
+    def b_solid(self, args: list[Any], span: Span) -> None:
+        self.arity(args, 3, 6, "SOLID", span)
+        kind_word = args[0]
+        if not (isinstance(kind_word, _Word) and kind_word.name.upper() in sd.KINDS):
+            shown = getattr(kind_word, "name", kind_word)
+            raise self.fail("E904", f"unknown kind of solid {shown}", getattr(kind_word, "span", span),
+                            hint="CUBO (CUBOID, CUBE), CYLIND, CONE, SPHERE or WEDGE")
+        kind = sd.KINDS[kind_word.name.upper()]
+        name = self.as_solid(args[1], "SOLID's second argument", must_exist=False)
+        dims = [self.as_number(a, f"dimension {i + 1}") for i, a in enumerate(args[2:])]
+        cube = kind_word.name.upper() == "CUBE" and len(dims) == 1
+        counts = {"cuboid": (3, 3), "cylinder": (2, 3), "cone": (2, 4), "sphere": (1, 2), "wedge": (3, 3)}
+        lo, hi = (1, 1) if cube else counts[kind]
+        if not lo <= len(dims) <= hi:
+            want = str(lo) if lo == hi else f"{lo} to {hi}"
+            raise self.fail("E903", f"a {kind} takes {want} dimensions, not {len(dims)}", span,
+                            BUILTINS["SOLID"])
+        if kind == "cuboid":
+            d = dims * 3 if cube else dims
+            solid = sd.cuboid(name, d[0] * MM, d[1] * MM, d[2] * MM)
+        elif kind == "cylinder":
+            solid = sd.cylinder(name, dims[0] * MM, dims[1] * MM, self.facets(dims, 2, args, span))
+        elif kind == "cone":
+            top = dims[3] * MM if len(dims) > 3 else 0.0
+            solid = sd.cone(name, dims[0] * MM, dims[1] * MM, top, self.facets(dims, 2, args, span))
+        elif kind == "sphere":
+            solid = sd.sphere(name, dims[0] * MM, self.facets(dims, 1, args, span))
+        else:
+            solid = sd.wedge(name, dims[0] * MM, dims[1] * MM, dims[2] * MM)
+        self.solids.pop(name, None)
+        self.complemented.discard(name)
+        self.solids[name] = solid
+
+    def facets(self, dims: list[float], index: int, args: list[Any], span: Span) -> int:
+        if len(dims) <= index:
+            return sd.DEFAULT_FACETS
+        n = dims[index]
+        if n != int(n) or n < 3 or n > 720:
+            raise self.fail("E904", f"the number of facets must be a whole number from 3 to 720, not {n:g}",
+                            getattr(args[index + 2], "span", span))
+        return int(n)
+
+    def b_merge(self, args: list[Any], span: Span) -> None:
+        self.arity(args, 3, 4, "MERGE", span)
+        a = self.as_solid(args[0], "MERGE's first argument")
+        b = self.as_solid(args[1], "MERGE's second argument")
+        op = self.word(args[2], OPERATIONS, "the combination")
+        result = self.as_solid(args[3], "MERGE's result", must_exist=False) if len(args) == 4 else a
+        if a == b:
+            raise self.fail("E904", f"MERGE combines two different solids, not <<{a}>> with itself", span)
+        ca, cb = a in self.complemented, b in self.complemented
+        sa, sb = self.solids[a], self.solids[b]
+        if (ca and cb) or (op == "union" and (ca or cb)):
+            raise self.fail("E907", "the result would be unbounded (the complement of a solid is "
+                            "everything outside it)", span,
+                            hint="a complement can be intersected with a solid, or subtracted from one")
+        if cb:  # a ∩ ¬b = a − b ; a − ¬b = a ∩ b
+            op = {"intersection": "difference", "difference": "intersection"}[op]
+        elif ca:  # ¬a ∩ b = b − a ; ¬a − b is unbounded
+            if op == "difference":
+                raise self.fail("E907", "the result would be unbounded", span)
+            sa, sb, op = sb, sa, "difference"
+        out = sa.combined(sb, op)
+        if out.is_empty:
+            raise self.fail("E906", f"the {op} of <<{a}>> and <<{b}>> is empty (they do not overlap)", span)
+        del self.solids[b]
+        self.complemented.discard(b)
+        self.complemented.discard(a)
+        self.solids.pop(a, None)
+        self.solids[result] = out
+
+    def b_translate(self, args: list[Any], span: Span) -> None:
+        self.arity(args, 4, 4, "TRANSLATE", span)
+        a = self.as_solid(args[0], "TRANSLATE's first argument")
+        d = [self.as_number(x, "a displacement") * MM for x in args[1:]]
+        self.solids[a] = self.solids[a].translated(d)
+
+    def b_rotate(self, args: list[Any], span: Span) -> None:
+        self.arity(args, 3, 3, "ROTATE", span)
+        a = self.as_solid(args[0], "ROTATE's first argument")
+        axis = self.word(args[1], AXES, "the axis")
+        self.solids[a] = self.solids[a].rotated(axis, self.as_number(args[2], "the angle"))
+
+    def b_scale(self, args: list[Any], span: Span) -> None:
+        if len(args) not in (2, 4):
+            raise self.fail("E903", f"SCALE takes 2 or 4 arguments, not {len(args)}", span, BUILTINS["SCALE"])
+        a = self.as_solid(args[0], "SCALE's first argument")
+        s = [self.as_number(x, "a scale factor") for x in args[1:]]
+        self.solids[a] = self.solids[a].scaled(s * 3 if len(s) == 1 else s)
+
+    def b_complement(self, args: list[Any], span: Span) -> None:
+        self.arity(args, 1, 1, "COMPLEMENT", span)
+        a = self.as_solid(args[0], "COMPLEMENT's argument")
+        self.complemented ^= {a}
+
+
+def _syntax(exc: UnexpectedInput, source: SourceFile) -> Diagnostic:
+    if isinstance(exc, UnexpectedCharacters):
+        span = Span(source.name, exc.line or 1, exc.column or 1, exc.line or 1, (exc.column or 1) + 1)
+        ch = source.text[exc.pos_in_stream] if exc.pos_in_stream is not None else "?"
+        hint = "GDP comments are /* … */" if ch in "{-" else None
+        return error("E900", f"unexpected character {ch!r}", span, hint)
+    if isinstance(exc, UnexpectedToken) and exc.token.type != "$END":
+        tok = exc.token
+        span = Span(source.name, tok.line or 1, tok.column or 1, tok.end_line or tok.line or 1,
+                    tok.end_column or (tok.column or 1) + 1)
+        expected = sorted(exc.accepts or exc.expected)
+        readable = {"SEMICOLON": "';'", "RPAR": "')'", "LPAR": "'('", "COMMA": "','", "NAME": "a name",
+                    "NUMBER": "a number", "END": "END", "COLON": "':'"}
+        want = [readable.get(e, e) for e in expected][:5]
+        hint = f"expected {' or '.join(want)}" if want else None
+        return error("E900", f"unexpected '{tok}' here", span, hint)
+    return error("E900", "the file ends in the middle of a statement", source.end_span(),
+                 hint="is an END or a ';' missing?")
+
+
+def parse_tree(source: SourceFile) -> Tree[Token]:
+    """The Lark tree of a GDP file; raises RobolangError with one E900 diagnostic."""
+    try:
+        return gdp_parser().parse(source.text, start="start")
+    except UnexpectedInput as exc:
+        raise RobolangError([_syntax(exc, source)]) from None
+
+
+def build(source: SourceFile) -> Model:
+    """Run a GDP program; raises RobolangError (its diagnostics) on the first mistake."""
+    tree = parse_tree(source)
+    interp = _Interpreter(source)
+    try:
+        interp.run(tree)
+    except _Fail as exc:
+        raise RobolangError([exc.diagnostic]) from None
+    leftover = sorted(interp.complemented)
+    if leftover:
+        raise RobolangError([error("E907", f"<<{leftover[0]}>> is still a complement at the end: an "
+                                   "unbounded solid cannot be part of the world", source.end_span())])
+    return Model(dict(interp.solids), tuple(p.name for p in interp.procs.values()), {source.name: source})
+
+
+def build_file(path: Path) -> Model:
+    """Read and run a GDP file; raises OSError if unreadable, RobolangError for mistakes in it."""
+    return build(SourceFile.read(path))
+
+
+def build_text(text: str, name: str = "<gdp>") -> Model:
+    """Run GDP source given as a string."""
+    return build(SourceFile(name, text))
