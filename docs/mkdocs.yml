@@ -21,6 +21,8 @@ nav:
   - Simulation: simulation.md
   - Recordings and pictures: recordings.md
   - REPL and teaching: repl.md
+  - World modelling (GDP): world-modelling.md
+  - Task-level programming: task-level.md
   - Command line: cli.md
 markdown_extensions:
   - toc:

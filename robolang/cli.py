@@ -519,16 +519,17 @@ def _cmd_run(args: argparse.Namespace, on_result: Any = None) -> int:
     if result.diagnostics:
         print(render_all(result.diagnostics, sources), file=sys.stderr)
     summary = f"{result.sim_time:.3f} s simulated, {result.statements} statements"
+    shown = getattr(args, "shown_as", None) or args.file  # a task's synthesised program: the task
     if result.status == "aborted":
         event = result.events[-1] if result.events else None
         where = f" at {event.file}:{event.line}" if event else ""
-        print(f"{args.file}: aborted{where}: {result.message} ({summary})", file=sys.stderr)
+        print(f"{shown}: aborted{where}: {result.message} ({summary})", file=sys.stderr)
     elif result.status == "error":
-        print(f"{args.file}: run-time error ({summary})", file=sys.stderr)
+        print(f"{shown}: run-time error ({summary})", file=sys.stderr)
     elif result.status == "interrupted":
-        print(f"{args.file}: {result.message} ({summary})", file=sys.stderr)
+        print(f"{shown}: {result.message} ({summary})", file=sys.stderr)
     else:
-        print(f"{args.file}: ok ({summary})", file=sys.stderr)
+        print(f"{shown}: ok ({summary})", file=sys.stderr)
     return result.exit_code
 
 
@@ -743,8 +744,7 @@ def _cmd_synth(args: argparse.Namespace) -> int:
         return code
     for line in result.decisions:
         print(f"  {line}", file=sys.stderr)
-    print(f"{args.file}: synthesised for the cell '{result.cell.name}' "
-          f"(planning {result.planning_seconds * 1000:.0f} ms)", file=sys.stderr)
+    print(f"{args.file}: synthesised for the cell '{result.cell.name}'", file=sys.stderr)
     if args.output:
         try:
             Path(args.output).write_text(result.program, encoding="utf-8")
@@ -760,8 +760,7 @@ def _run_task(args: argparse.Namespace) -> int:
     import tempfile
     from pathlib import Path
 
-    from robolang.task.synth import check_state
-    from robolang.task.world import World
+    from robolang.task.synth import verify
 
     result, code = _synthesize(args.file, args.cell)
     if result is None:
@@ -769,25 +768,21 @@ def _run_task(args: argparse.Namespace) -> int:
     folder = Path(tempfile.mkdtemp(prefix="robolang-task-"))
     program = folder / (Path(args.file).stem + ".al")
     program.write_text(result.program, encoding="utf-8")
+    task_file = args.file
     args.file, args.cell, args.dialect = str(program), str(result.cell.source), "al"
+    args.shown_as = f"{task_file} (its synthesised AL)"
     captured: dict[str, Any] = {}
     code = _cmd_run(args, on_result=lambda r: captured.setdefault("result", r))
     run = captured.get("result")
     if run is None or run.status != "ok":
         return code
-    world = World(result.cell)
-    poses = dict(world.start)
-    poses.update(run.objects)
-    failed = 0
-    for goal in result.goals:
-        checks = check_state(world, goal, poses)
-        bad = [(rel, why) for rel, why in checks if why]
-        failed += len(bad)
-        held = len(checks) - len(bad)
-        print(f"goal {goal.name.text}: {held} of {len(checks)} relations hold", file=sys.stderr)
-        for rel, why in bad:
-            print(f"  ({rel.left.text} {rel.word} {rel.right.text}) does not: {why}", file=sys.stderr)
-    return EXIT_NO_SOLUTION if failed else code
+    checks = verify(result, dict(run.objects))
+    bad = [(what, why) for what, why in checks if why is not None]
+    print(f"{task_file}: {len(checks) - len(bad)} of {len(checks)} task relations hold at the end",
+          file=sys.stderr)
+    for what, why in bad:
+        print(f"  {what} does not: {why}", file=sys.stderr)
+    return EXIT_NO_SOLUTION if bad else code
 
 
 def _cmd_replay(args: argparse.Namespace) -> int:

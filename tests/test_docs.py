@@ -57,7 +57,7 @@ def _al_blocks(kinds: tuple[str, ...] = ("al", "aml")) -> list[tuple[str, int, d
 def _prepare_folder(page: str, folder: Path) -> None:
     """A copy of programs/ and every ``al file=…`` block of ``page``."""
     shutil.copytree(REPO / "programs", folder / "programs")
-    for name, _, info, code in _al_blocks():
+    for name, _, info, code in _al_blocks(("al", "aml", "gdp", "task")):
         if name == page and "file" in info:
             (folder / info["file"]).write_text(code, encoding="utf-8")
 
@@ -168,7 +168,8 @@ def test_every_diagnostic_code_is_documented() -> None:
     for module in (REPO / "robolang").rglob("*.py"):
         used |= set(re.findall(r'"([EW]\d{3})"', module.read_text(encoding="utf-8")))
     documented: set[str] = set()
-    for name in ("al-diagnostics.md", "aml-language.md", "execution.md"):
+    for name in ("al-diagnostics.md", "aml-language.md", "execution.md", "world-modelling.md",
+                 "task-level.md"):
         page = (REPO / "docs" / "pages" / name).read_text(encoding="utf-8")
         documented |= set(re.findall(r"^\| `([EW]\d{3})` \|", page, re.MULTILINE))
     assert used - documented == set(), "codes without a row in al-diagnostics.md"
@@ -208,3 +209,28 @@ def test_jog_screens_match() -> None:
     finally:
         session.close()
     assert all(screen == shown for screen in screens)
+
+
+MODELS = _al_blocks(("gdp", "task"))
+
+
+@pytest.mark.parametrize(("page", "line", "info", "code"), MODELS, ids=[f"{p}:{n}" for p, n, _, _ in MODELS])
+def test_gdp_and_task_blocks(page: str, line: int, info: dict[str, str], code: str) -> None:
+    from robolang.diagnostics import RobolangError
+    from robolang.source import SourceFile
+
+    if info["lang"] == "task":
+        from robolang.task.language import parse
+
+        task = parse(SourceFile(f"{page}:{line}", code))
+        assert task.world is not None and task.statements
+        return
+    from robolang.world.gdp import build
+
+    want = set(filter(None, info.get("errors", "").split(",")))
+    try:
+        model = build(SourceFile(f"{page}:{line}", code))
+    except RobolangError as exc:
+        assert {d.code for d in exc.diagnostics} == want, f"{page}:{line}: {exc}"
+        return
+    assert not want and model.solids

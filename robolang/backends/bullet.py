@@ -26,6 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
+from robolang.backends import thread as thread_model
 from robolang.backends.bullet_model import (
     FINGER_JOINTS,
     SENSOR_JOINT,
@@ -102,6 +103,8 @@ class BulletBackend:
         self.bodies: dict[str, int] = {}
         self.dynamic: dict[str, int] = {}
         self._com: dict[str, FloatArray] = {}  # GDP bodies: the centre of mass in the solid's frame
+        self.threads: list[tuple[int, thread_model.Thread]] = []  # threaded holes (body uid, thread)
+        self.engaged: dict[tuple[int, int], thread_model.Engagement] = {}
         if cell.table_height is not None:
             self._table(cell.table_height)
         for body in cell.bodies:
@@ -228,6 +231,11 @@ class BulletBackend:
         if body.mass > 0:
             self.dynamic[body.name] = uid
             self._com[body.name] = com
+        if body.thread is not None:
+            tx, ty, top, radius, rate = body.thread
+            at = body.pose @ np.array([tx, ty, top, 1.0])
+            hole = thread_model.Thread(float(at[0]), float(at[1]), float(at[2]), radius, rate)
+            self.threads.append((uid, hole))
 
     def _contact(self, uid: int, body: Body) -> None:
         """A body's friction and, when the cell gives them, its soft-contact stiffness and damping."""
@@ -286,10 +294,51 @@ class BulletBackend:
             self._step_once()
 
     def _step_once(self) -> None:
+        if self.threads:
+            self._thread_torques()
         p.stepSimulation(physicsClientId=self.client)
         self.time += TIME_STEP
         for arm in self.arms.values():
             arm.after_step()
+
+    def _thread_torques(self) -> None:
+        """Each threaded hole's torque on the bolt in it (see robolang.backends.thread)."""
+        c = self.client
+        poses = self.object_poses()
+        holder = {arm.grasp[1]: arm for arm in self.arms.values() if arm.grasp is not None}
+        for hole_uid, thr in self.threads:
+            for name, uid in self.dynamic.items():
+                pose = poses[name]
+                key = (hole_uid, uid)
+                if not thread_model.inside(thr, pose):
+                    self.engaged.pop(key, None)
+                    continue
+                state = self.engaged.get(key)
+                if state is None:
+                    y = thread_model.yaw(pose)
+                    state = self.engaged[key] = thread_model.Engagement(y, y)
+                contacts = p.getContactPoints(uid, hole_uid, physicsClientId=c)
+                seated = any(abs(cp[7][2]) > 0.9 for cp in contacts)  # on a face across the axis
+                torque = thread_model.update(thr, state, pose, seated)
+                arm = holder.get(uid)
+                if arm is not None:
+                    # measured: PyBullet passes a torque applied to a body held by a fixed constraint
+                    # on to nothing (neither the holding link nor the wrist sensor sees it), so the
+                    # thread's torque goes to the hand that holds the bolt, which the rigid grasp
+                    # makes the same thing
+                    p.applyExternalTorque(arm.uid, arm.sensor, thread_model.torque_vector(torque).tolist(),
+                                          p.WORLD_FRAME, physicsClientId=c)
+                else:  # self-locking: a bolt let go does not unwind
+                    lin, ang = p.getBaseVelocity(uid, physicsClientId=c)
+                    p.resetBaseVelocity(uid, lin, [ang[0], ang[1], 0.0], physicsClientId=c)
+
+    def thread_torque(self, name: str) -> float | None:
+        """The torque (N·m) the thread holding body ``name`` exerts now, if it is in one."""
+        uid = self.dynamic.get(name)
+        for (_hole, bolt), state in self.engaged.items():
+            if bolt == uid:
+                return state.torque
+        return None
 
     def wrench(self, arm: str) -> FloatArray:
         """Tared wrist wrench: environment on hand, station frame, torque about the tool point."""

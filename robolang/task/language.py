@@ -9,7 +9,7 @@ states as relations between the objects' features — ``STATE B: (Bloque1_cara1 
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from lark import Lark, Token, Tree
@@ -20,7 +20,7 @@ from robolang.frontend import load_grammar
 from robolang.source import SourceFile, Span
 
 KEYWORDS = frozenset("WORLD STATE ACHIEVE FROM PLACE ON SUCH THAT IS ALIGNED WITH DRIVE IN AT TORQUE USING "
-                     "AGAINST EQ".split())
+                     "AGAINST EQ FEATURE".split())
 
 
 @functools.cache
@@ -99,6 +99,7 @@ class TaskFile:
     statements: tuple[Statement, ...]
     source: SourceFile
     warnings: tuple[Diagnostic, ...] = ()
+    features: dict[str, Name] = field(default_factory=dict)  # FEATURE names (lower case) → face
 
 
 def _span(source: SourceFile, node: Tree[Token] | Token) -> Span:
@@ -140,6 +141,7 @@ def parse(source: SourceFile) -> TaskFile:
     states: dict[str, State] = {}
     statements: list[Statement] = []
     warnings: list[Diagnostic] = []
+    features: dict[str, Name] = {}
 
     def name(tok: Token) -> Name:
         return Name(str(tok), _span(source, tok))
@@ -172,6 +174,11 @@ def parse(source: SourceFile) -> TaskFile:
         elif item.data == "place":
             aligned = (name(toks[2]), name(toks[3])) if len(toks) == 4 else None
             statements.append(Place(name(toks[0]), name(toks[1]), aligned, _span(source, item)))
+        elif item.data == "feature":
+            alias, face = name(toks[0]), name(toks[1])
+            if alias.text.lower() in features:
+                raise RobolangError([error("E921", f"the feature {alias.text} is named twice", alias.span)])
+            features[alias.text.lower()] = face
         elif item.data == "drive":
             amount = next(c for c in item.children if isinstance(c, Tree) and c.data == "amount")
             digits = [str(t) for t in amount.children if isinstance(t, Token)]
@@ -182,7 +189,7 @@ def parse(source: SourceFile) -> TaskFile:
                                         _span(source, amount), hint=f"write {digits[0]}.{digits[1]}"))
             obj, at, unit, tool = toks
             statements.append(Drive(name(obj), name(at), value, name(unit), name(tool), _span(source, item)))
-    return TaskFile(world, states, tuple(statements), source, tuple(warnings))
+    return TaskFile(world, states, tuple(statements), source, tuple(warnings), features)
 
 
 def parse_file(path: Path) -> TaskFile:

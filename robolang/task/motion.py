@@ -101,19 +101,21 @@ class Probe:
             p.resetBasePositionAndOrientation(uid, pose[:3, 3].tolist(), quaternion_xyzw(pose[:3, :3]),
                                               physicsClientId=self.c)
 
-    def collides(self, q: FloatArray, opening: float, ignore: str | None = None) -> str | None:
+    def collides(self, q: FloatArray, opening: float, ignore: str | None = None,
+                 margin: float = MARGIN) -> str | None:
         """What the arm (or the held object) would touch at ``q``, or None when it is clear.
 
-        ``ignore`` names an object left out (the one about to be grasped).
+        ``ignore`` names an object left out (the one about to be grasped); ``margin`` is the
+        clearance asked for (m).
         """
         self._set(q, opening)
         held = self.held[0] if self.held is not None else None
         for uid, name in self.world.names.items():
             if uid == self.arm.uid or uid == held or name == ignore:
                 continue
-            if p.getClosestPoints(self.arm.uid, uid, MARGIN, physicsClientId=self.c):
+            if p.getClosestPoints(self.arm.uid, uid, margin, physicsClientId=self.c):
                 return f"the arm would touch {name}"
-            if held is not None and p.getClosestPoints(held, uid, MARGIN / 2, physicsClientId=self.c):
+            if held is not None and p.getClosestPoints(held, uid, margin / 2, physicsClientId=self.c):
                 return f"the held {self.world.names[held]} would touch {name}"
         return None
 

@@ -45,6 +45,10 @@ FINGER_CLEARANCE = 0.01
 SQUEEZE = 0.005
 #: A placed part is let go this high above its support (m): it settles onto it.
 DROP = 0.0005
+#: Clearance the open fingers need from everything but the part they take (m).
+GRASP_MARGIN = 0.003
+#: How far the wrist may turn a part being screwed in before the torque must have been reached.
+DRIVE_TURN = math.radians(90.0)
 
 
 @dataclass(frozen=True)
@@ -57,6 +61,7 @@ class Grasp:
     pick: FloatArray
     place: FloatArray
     q: dict[str, FloatArray]
+    com_offset: float = 0.0  # horizontal distance of the centre of mass from the grasp point (m)
 
 
 @dataclass
@@ -69,6 +74,8 @@ class Synthesis:
     planning_seconds: float = 0.0
     cell: Cell | None = None
     warnings: tuple[Diagnostic, ...] = ()
+    #: what PLACE statements ask for: (label, object, support, aligned faces or None)
+    placements: list[tuple[str, str, str, tuple[str, str] | None]] = field(default_factory=list)
 
 
 class _Synth:
@@ -85,8 +92,10 @@ class _Synth:
         self.body: list[str] = []
         self.decisions: list[str] = []
         self.seconds = 0.0
+        self.placements: list[tuple[str, str, str, tuple[str, str] | None]] = []
         self.probe = Probe(cell, self.arm)
         self.max_open = self.spec.hand_range[1]
+        self.world.aliases = {k: v.text for k, v in task.features.items()}
 
     def close(self) -> None:
         self.probe.close()
@@ -103,11 +112,7 @@ class _Synth:
             elif isinstance(st, Place):
                 self.place(st)
             elif isinstance(st, Drive):
-                raise self.fail("E927", "DRIVE IN is not synthesised: the simulation has no model of a "
-                                "thread "
-                                "(a torque about the bolt's axis that grows as it turns in), so no run could "
-                                f"reach TORQUE = {st.torque:g} {st.unit.text}", st.span,
-                                hint="PLACE the part; screwing it in is not planned yet")
+                self.drive(st)
         return goals
 
     def achieve(self, st: Achieve) -> State:
@@ -136,15 +141,14 @@ class _Synth:
         self.body.append(f"{{ ACHIEVE {goal.name.text} ({self.task.source.name}:{line}): "
                          f"{len(moves)} move{'' if len(moves) == 1 else 's'} }}")
         self.decisions.append(f"ACHIEVE {goal.name.text}: " + (
-            "; ".join(f"{self.world.objects[m.obj].solid_name} onto "
-                      f"{self.world.objects[m.support].solid_name}" for m in moves)
+            "; ".join(f"{self.world.label(m.obj)} onto {self.world.label(m.support)}" for m in moves)
             if moves else "already so: nothing to do"))
         for k, mv in enumerate(moves, 1):
             r = mv.goal.relation if mv.goal is not None else None
             why = (f"for ({r.left.text} {r.word} {r.right.text}) line {r.span.line}" if r is not None
                    else "out of the way")
-            self.move(mv.obj, mv.support, f"move {k}: {self.world.objects[mv.obj].solid_name} onto "
-                      f"{self.world.objects[mv.support].solid_name}, {why}",
+            self.move(mv.obj, mv.support, f"move {k}: {self.world.label(mv.obj)} onto "
+                      f"{self.world.label(mv.support)}, {why}",
                       mv.goal.x_face if mv.goal else None, mv.goal.y_face if mv.goal else None, None, st.span)
         return goal
 
@@ -177,7 +181,76 @@ class _Synth:
             align = (fa[1].name, fb[1].name)
         self.body.append(f"{{ PLACE {st.obj.text} ON {st.support.text} ({self.task.source.name}:"
                          f"{st.span.line}) }}")
-        self.move(x.name, y.name, f"place {x.solid_name} on {y.solid_name}", None, None, align, st.span)
+        self.placements.append((f"PLACE {st.obj.text} ON {st.support.text} (line {st.span.line})", x.name,
+                                y.name, align))
+        title = f"place {self.world.label(x.name)} on {self.world.label(y.name)}"
+        self.move(x.name, y.name, title, None, None, align, st.span)
+
+    def drive(self, st: Drive) -> None:
+        """DRIVE IN: take the part at the feature and turn it clockwise until the torque is reached."""
+        from robolang.al.prelude import UNIT_NAMES
+        from robolang.backends.thread import Thread, inside
+        from robolang.units import TORQUE
+
+        x = self.world.obj(st.obj.text)
+        if x is None:
+            raise self.fail("E922", f"there is no object '{st.obj.text}' in this world", st.obj.span)
+        at = self.world.face_owner(st.at.text)
+        if at is None or at[0].name != x.name:
+            raise self.fail("E922", f"'{st.at.text}' is not a face of {x.solid_name}", st.at.span)
+        unit = UNIT_NAMES.get(st.unit.text.lower())
+        if unit is None or unit[2] != TORQUE:
+            raise self.fail("E929", f"{st.unit.text} is not a unit of torque", st.unit.span,
+                            hint="IN_LBS, in_oz, newton_meters, …")
+        limit = st.torque * unit[1]
+        pose = self.poses[x.name]
+        threads = [b for b in self.cell.bodies if b.thread is not None]
+        holes = []
+        for b in threads:
+            tx, ty, top, radius, rate = b.thread  # type: ignore[misc]
+            c = b.pose @ np.array([tx, ty, top, 1.0])
+            holes.append((b, Thread(float(c[0]), float(c[1]), float(c[2]), radius, rate)))
+        hole = next(((b, t) for b, t in holes if inside(t, pose)), None)
+        if hole is None:
+            raise self.fail("E927", f"{x.solid_name} is not in a threaded hole where DRIVE IN starts: "
+                            "PLACE it in one first", st.span,
+                            hint="threaded holes: " + (", ".join(b.name for b, _ in holes)
+                                                       or "none in this cell"))
+        part = at[1].name.rsplit("_cara", 1)[0]
+        found, rejected = self.grasps(x.name, pose, part=part, turn=DRIVE_TURN)
+        if not found:
+            raise self.fail("E928", f"no grasp of {x.solid_name} at {part} can turn it: "
+                            + ("; ".join(rejected) or f"{part} has no pair of opposite vertical faces"),
+                            st.span)
+        g = found[0]
+        k = len([n for n, _ in self.frames if n.startswith("drive")]) + 1
+        name = f"drive{k}"
+        self.frames.append((name, g.pick))
+        opening = g.width + 2 * FINGER_CLEARANCE
+        limit_in_lb = limit / (0.0254 * 4.4482216152605)
+        needed = limit / hole[1].rate  # degrees past seating (the rate is N·m per degree)
+        self.decisions.append(f"DRIVE IN {self.world.label(x.name)}: {_grasp_text(g)}; turn clockwise until "
+                              f"|TORQUE(Z)| > {limit:.3f} N·m")
+        self.body.append(f"{{ DRIVE IN {st.obj.text} AT {st.at.text} SUCH THAT TORQUE IS EQ {st.torque:g} "
+                         f"{st.unit.text} USING {st.tool.text} ({self.task.source.name}:{st.span.line}) }}")
+        self.body.append(f"{{ {_grasp_text(g)};\n  {st.tool.text}: the hand, turning the part with the wrist "
+                         f"(at most {math.degrees(DRIVE_TURN):.0f}° per grasp; this thread needs about "
+                         f"{needed:.0f}° past seating) }}")
+        self.body.append(f"OPEN bhand TO {opening * 1000:.1f}*mm;")
+        self.body.append(f"MOVE barm TO {name} WITH APPROACH = {CLEARANCE_UP * 1000:.0f}*Z*mm;")
+        self.body.append(f"CLOSE bhand TO {(g.width - SQUEEZE) * 1000:.1f}*mm;")
+        self.body.append(f"IF bhand < {(g.width - 2 * SQUEEZE) * 1000:.1f}*mm THEN "
+                         f"ABORT(\"{self.world.label(x.name)} was not grasped\");")
+        self.body.append(f"MOVE barm TO {name} * TRANS(ROT(Z, {math.degrees(DRIVE_TURN):.0f}*deg), nilvect) "
+                         f"WITH DURATION = 8*seconds")
+        self.body.append(f"     ON ABS(TORQUE(Z)) > {limit_in_lb:.4g}*in_lbs DO STOP;  "
+                         "{ clockwise from above: tightening }")
+        self.body.append(f"IF ABS(TORQUE(Z)) < {0.9 * limit_in_lb:.4g}*in_lbs THEN "
+                         f"ABORT(\"the torque was not reached: \", ABS(TORQUE(Z)));")
+        self.body.append("PRINT(\"apretado: \", ABS(TORQUE(Z)));")
+        self.body.append(f"OPEN bhand TO {opening * 1000:.1f}*mm;")
+        self.body.append(f"MOVE barm TO ⊗ + {CLEARANCE_UP * 1000:.0f}*Z*mm;  {{ careful departure }}")
+        self.q = g.q["pick_above"]
 
     # ---- one move --------------------------------------------------------------------
     def destination(self, obj: str, support: str, x_face: str | None, y_face: str | None,
@@ -190,6 +263,14 @@ class _Synth:
         b_local = o.rep.face(x_face or bottom.face.name).centroid
         tops = self.world.faces_facing(s, self.poses[support], up=True)
         top: WorldFace = next((t for t in tops if t.face.name == y_face), tops[0]) if y_face else tops[0]
+        if align is not None:  # feature over feature, then down until it rests on the support
+            fa = o.rep.face(align[0]).centroid
+            fb = self.world.placed(s, s.rep.face(align[1]), self.poses[support]).centroid
+            r = pose[:3, :3]
+            m = np.eye(4)
+            m[:3, :3] = r
+            m[:2, 3] = fb[:2] - (r @ fa)[:2]
+            return [self.drop(obj, support, m)]
         if s.movable:
             turn = _yaw(self.poses[support]) - _yaw(pose)
             r = rot_z(turn) @ pose[:3, :3]
@@ -216,6 +297,33 @@ class _Synth:
                 break
         return out
 
+    def drop(self, obj: str, support: str, pose: FloatArray) -> FloatArray:
+        """``pose`` lowered until ``obj`` rests on ``support`` (exact: mesh intersection volumes)."""
+        solid = self.world.solids[obj]
+        other = self.world.solids[support].transformed(self.poses[support])  # type: ignore[attr-defined]
+        lo_o, hi_o = solid.bounds()  # type: ignore[attr-defined]
+        lo_s, hi_s = other.bounds()
+        height = float(hi_o[2] - lo_o[2])
+        lo, hi = float(lo_s[2]) - height, float(hi_s[2]) + height + 0.01
+
+        def hits(z: float) -> bool:
+            m = pose.copy()
+            m[2, 3] = z
+            placed = solid.transformed(m)  # type: ignore[attr-defined]
+            return float((placed.manifold ^ other.manifold).volume()) > 1e-13
+
+        if hits(hi):
+            raise RobolangError([error("E928", "the part does not fit there", self.task.source.end_span())])
+        for _ in range(50):  # bisection to well under a micrometre
+            mid = (lo + hi) / 2
+            if hits(mid):
+                lo = mid
+            else:
+                hi = mid
+        out = pose.copy()
+        out[2, 3] = hi + DROP
+        return out
+
     def free_footprint(self, obj: str, pose: FloatArray) -> bool:
         lo, hi = self.world.footprint(obj, pose)
         for name, other in self.world.objects.items():
@@ -226,14 +334,20 @@ class _Synth:
                 return False
         return True
 
-    def grasps(self, obj: str, target: FloatArray) -> tuple[list[Grasp], list[str]]:
-        """Every grasp that works for moving ``obj`` to ``target``, best first; and the rejections."""
+    def grasps(self, obj: str, target: FloatArray, part: str | None = None,
+               turn: float = 0.0) -> tuple[list[Grasp], list[str]]:
+        """Every grasp that works for moving ``obj`` to ``target``, best first; and the rejections.
+
+        ``part`` keeps only faces of that primitive (``Cabeza``); ``turn`` (rad) is a turn of
+        the tool about its axis at the target that must stay within the joint limits too.
+        """
         o = self.world.objects[obj]
         pose = self.poses[obj]
         body = next(b for b in self.cell.bodies if b.name == obj)
         com = pose[:3, :3] @ np.array(body.com) + pose[:3, 3]
         faces = [self.world.placed(o, f, pose) for f in o.rep.faces.values()]
-        sides = [w for w in faces if abs(w.normal[2]) < 1e-6]
+        sides = [w for w in faces if abs(w.normal[2]) < 1e-6
+                 and (part is None or w.face.name.lower().startswith(part.lower() + "_"))]
         ok: list[Grasp] = []
         rejected: list[str] = []
         done: set[tuple[str, str]] = set()
@@ -245,6 +359,8 @@ class _Synth:
                 if key in done:
                     continue
                 done.add(key)
+                if min(a.zhi, b.zhi) - max(a.zlo, b.zlo) < 0.002:
+                    continue  # the two faces are not at one height: fingers cannot close across them
                 width = float(a.normal @ (a.centroid - b.centroid))
                 label = f"{a.face.name} / {b.face.name} ({width * 1000:.1f} mm apart)"
                 if width + 2 * FINGER_CLEARANCE > self.max_open:
@@ -258,13 +374,15 @@ class _Synth:
                     x = np.cross(yy, z)
                     pick = np.eye(4)
                     pick[:3, :3] = np.column_stack([x, yy, z])
-                    pick[:3, 3] = com
+                    middle = (a.centroid + b.centroid) / 2  # between the two faces
+                    pick[:3, 3] = middle
                     place = target @ np.linalg.inv(pose) @ pick
-                    found = self.reach(obj, pick, place, width)
+                    found = self.reach(obj, pick, place, width, turn)
                     if isinstance(found, str):
                         why = found
                         continue
-                    g = Grasp(key, width, min(a.face.area, b.face.area), pick, place, found)
+                    g = Grasp(key, width, min(a.face.area, b.face.area), pick, place, found,
+                              float(np.linalg.norm((com - middle)[:2])))
                     if best is None or _turn(g, self.q) < _turn(best, self.q):
                         best = g
                 if best is None:
@@ -274,15 +392,19 @@ class _Synth:
         ok.sort(key=lambda g: (-round(g.area, 9), _turn(g, self.q)))
         return ok, rejected
 
-    def reach(self, obj: str, pick: FloatArray, place: FloatArray,
-              width: float) -> dict[str, FloatArray] | str:
-        """Joint values at the four poses of a pick and place, or why not."""
+    def reach(self, obj: str, pick: FloatArray, place: FloatArray, width: float,
+              turn: float = 0.0) -> dict[str, FloatArray] | str:
+        """Joint values at the poses of a pick and place (and of a turn at the place), or why not."""
         up = np.eye(4)
         up[2, 3] = CLEARANCE_UP
         q = self.q
         out: dict[str, FloatArray] = {}
         opening = width + 2 * FINGER_CLEARANCE
-        poses = (("pick_above", up @ pick), ("pick", pick), ("place_above", up @ place), ("place", place))
+        poses = [("pick_above", up @ pick), ("pick", pick), ("place_above", up @ place), ("place", place)]
+        if turn:
+            spin = np.eye(4)
+            spin[:3, :3] = rot_z(turn)
+            poses.append(("turned", place @ spin))
         for name, t in poses:
             res = self.robot.ik(t, near=q)
             if res.q is None or res.status.value not in ("ok",):
@@ -291,10 +413,10 @@ class _Synth:
             out[name] = q
         self.probe.place_objects(self.poses)
         for name in ("pick_above", "pick"):
-            hit = self.probe.collides(out[name], opening, ignore=obj)
+            hit = self.probe.collides(out[name], opening, ignore=obj, margin=GRASP_MARGIN)
             if hit is not None:
-                return f"at the {name.replace('_', ' ')}: {hit} (the open fingers need "
-                f"{FINGER_CLEARANCE * 1000:.0f} mm each side)"
+                return (f"at the {name.replace('_', ' ')}: {hit} (the open fingers need "
+                        f"{FINGER_CLEARANCE * 1000:.0f} mm each side)")
         return out
 
     def move(self, obj: str, support: str, title: str, x_face: str | None, y_face: str | None,
@@ -341,9 +463,8 @@ class _Synth:
         notes = [f"rejected {r}" for r in rejected] + [
             f"also possible: {a.faces[0]} / {a.faces[1]} (contact {a.area * 1e6:.0f} mm², turns the wrist "
             f"{math.degrees(_turn(a, self.q)):.0f}°)" for a in others]
-        grasp_text = (f"grasp: {g.faces[0]} / {g.faces[1]}, {g.width * 1000:.1f} mm apart, contact "
-                      f"{g.area * 1e6:.0f} mm² each, through the centre of mass, from above")
-        self.decisions.append(f"{title}: {grasp_text}; path {path.method} ({path.seconds * 1000:.0f} ms)")
+        grasp_text = _grasp_text(g)
+        self.decisions.append(f"{title}: {grasp_text}; free motion {path.method}")
         self.body.append(f"{{ {title} }}")
         self.body.append(f"{{ {grasp_text}" + "".join(f";\n  {n}" for n in notes) + " }")
         self.body.append(f"OPEN bhand TO {opening * 1000:.1f}*mm;")
@@ -351,7 +472,7 @@ class _Synth:
                          "  { careful approach from above }")
         self.body.append(f"CLOSE bhand TO {(g.width - SQUEEZE) * 1000:.1f}*mm;")
         self.body.append(f"IF bhand < {(g.width - 2 * SQUEEZE) * 1000:.1f}*mm THEN "
-                         f"ABORT(\"{o.solid_name} was not grasped\");")
+                         f"ABORT(\"{self.world.label(obj)} was not grasped\");")
         via = f" VIA {', '.join(via_names)}" if via_names else ""
         self.body.append(f"MOVE barm TO {place_name}{via}")
         self.body.append(f"     WITH DEPARTURE = {CLEARANCE_UP * 1000:.0f}*Z*mm"
@@ -372,6 +493,13 @@ class _Synth:
                 head.append(f"  {n} ← {al_pose(f)};")
         body = ["  " + line.replace("\n", "\n  ") for line in self.body]
         return "\n".join([*head, *body, "END \"task\""]) + "\n"
+
+
+def _grasp_text(g: Grasp) -> str:
+    where = ("through the centre of mass" if g.com_offset < 1e-4
+             else f"{g.com_offset * 1000:.1f} mm from the centre of mass")
+    return (f"grasp: {g.faces[0]} / {g.faces[1]}, {g.width * 1000:.1f} mm apart, contact "
+            f"{g.area * 1e6:.0f} mm² each, {where}, from above")
 
 
 def _pose(r: FloatArray, bottom_at: FloatArray, b_local: FloatArray) -> FloatArray:
@@ -439,4 +567,29 @@ def synthesize(task: TaskFile, cell: Cell | None = None, folder: Path | None = N
         program = s.program()
     finally:
         s.close()
-    return Synthesis(program, s.decisions, goals, s.seconds, cell, task.warnings)
+    return Synthesis(program, s.decisions, goals, s.seconds, cell, task.warnings, s.placements)
+
+
+def verify(result: Synthesis, poses: dict[str, FloatArray]) -> list[tuple[str, str | None]]:
+    """What the task asked for, checked on the final ``poses``: (what, None or why it fails)."""
+    assert result.cell is not None
+    world = World(result.cell)
+    at = {**world.start, **poses}
+    out: list[tuple[str, str | None]] = []
+    for goal in result.goals:
+        for rel, why in check_state(world, goal, at):
+            out.append((f"{goal.name.text}: ({rel.left.text} {rel.word} {rel.right.text})", why))
+    for label, obj, support, align in result.placements:
+        found = world.support(obj, at)
+        why = None
+        if found is None or found[0] != support:
+            why = f"{obj} rests on {found[0] if found else 'nothing'}, not on {support}"
+        elif align is not None:
+            a = world.placed(world.objects[obj], world.objects[obj].rep.face(align[0]), at[obj]).centroid
+            other = world.objects[support]
+            b = world.placed(other, other.rep.face(align[1]), at[support]).centroid
+            off = float(np.linalg.norm(a[:2] - b[:2]))
+            if off > 0.002:
+                why = f"{align[0]} is {off * 1000:.1f} mm off the axis of {align[1]}"
+        out.append((label, why))
+    return out

@@ -44,6 +44,8 @@ class WorldFace:
     centroid: FloatArray
     lo: FloatArray  # xy bounds of its triangles in the world
     hi: FloatArray
+    zlo: float = 0.0  # its height range in the world
+    zhi: float = 0.0
 
 
 class World:
@@ -51,6 +53,8 @@ class World:
 
     def __init__(self, cell: Cell) -> None:
         self.cell = cell
+        self.aliases: dict[str, str] = {}  # FEATURE names (lower case) → face names
+        self.solids: dict[str, object] = {}  # body name → its Solid
         self.objects: dict[str, Obj] = {}
         self.start: dict[str, FloatArray] = {}
         for body in cell.bodies:
@@ -60,6 +64,7 @@ class World:
             self.objects[body.name] = Obj(body.name, solid_name, brep(body.solid, solid_name), body.mass > 0,
                                           body.size)
             self.start[body.name] = body.pose.copy()
+            self.solids[body.name] = body.solid
 
     # ---- names -------------------------------------------------------------------------
     def obj(self, name: str) -> Obj | None:
@@ -70,8 +75,14 @@ class World:
                 return o
         return None
 
+    def label(self, name: str) -> str:
+        """How messages name an object: its solid's name, with the body's when they differ."""
+        o = self.objects[name]
+        return o.solid_name if o.solid_name.lower() == o.name else f"{o.name} ({o.solid_name})"
+
     def face_owner(self, feature: str) -> tuple[Obj, Face] | None:
-        """The object and face a face name denotes, or None."""
+        """The object and face a face name (or a FEATURE name for one) denotes, or None."""
+        feature = self.aliases.get(feature.lower(), feature)
         for o in self.objects.values():
             try:
                 return o, o.rep.face(feature)
@@ -84,7 +95,7 @@ class World:
         out: list[str] = []
         for o in self.objects.values():
             out += [o.solid_name, *o.rep.faces]
-        return out
+        return out + list(self.aliases)
 
     # ---- geometry --------------------------------------------------------------------
     def placed(self, obj: Obj, face: Face, pose: FloatArray) -> WorldFace:
@@ -93,7 +104,7 @@ class World:
         tris = obj.rep.triangles[list(face.triangles)]
         pts = obj.rep.mesh_vertices[tris.reshape(-1)] @ r.T + t
         return WorldFace(obj, face, r @ face.normal, r @ face.centroid + t, pts[:, :2].min(axis=0),
-                         pts[:, :2].max(axis=0))
+                         pts[:, :2].max(axis=0), float(pts[:, 2].min()), float(pts[:, 2].max()))
 
     def faces_facing(self, obj: Obj, pose: FloatArray, up: bool) -> list[WorldFace]:
         """The faces of ``obj`` at ``pose`` whose normal points up (or down), highest (lowest) first."""
@@ -108,22 +119,24 @@ class World:
         return down[0] if down else None
 
     def support(self, name: str, poses: Mapping[str, FloatArray]) -> tuple[str, WorldFace, WorldFace] | None:
-        """What ``name`` rests on at ``poses``: (object, its upward face, the object's bottom face)."""
+        """What ``name`` rests on at ``poses``: (object, its upward face, the object's face on it).
+
+        Any downward face counts, lowest first: a bolt in a hole rests on its head.
+        """
         obj = self.objects[name]
-        base = self.bottom(obj, poses[name])
-        if base is None:
-            return None
-        best: tuple[float, str, WorldFace] | None = None
-        for other in self.objects.values():
-            if other.name == name:
-                continue
-            for top in self.faces_facing(other, poses[other.name], up=True):
-                gap = abs(top.centroid[2] - base.centroid[2])
-                c = base.centroid[:2]
-                inside = bool(np.all(c >= top.lo - 1e-6) and np.all(c <= top.hi + 1e-6))
-                if gap < CONTACT_TOL and inside and (best is None or gap < best[0]):
-                    best = (gap, other.name, top)
-        return None if best is None else (best[1], best[2], base)
+        best: tuple[float, str, WorldFace, WorldFace] | None = None
+        for base in self.faces_facing(obj, poses[name], up=False):
+            for other in self.objects.values():
+                if other.name == name:
+                    continue
+                for top in self.faces_facing(other, poses[other.name], up=True):
+                    gap = abs(top.centroid[2] - base.centroid[2])
+                    overlap = bool(np.all(np.minimum(base.hi, top.hi) > np.maximum(base.lo, top.lo)))
+                    if gap < CONTACT_TOL and overlap and (best is None or gap < best[0]):
+                        best = (gap, other.name, top, base)
+            if best is not None:
+                break
+        return None if best is None else (best[1], best[2], best[3])
 
     def against(self, a: WorldFace, b: WorldFace) -> str | None:
         """Why ``a`` is not flush against ``b`` (None: it is)."""

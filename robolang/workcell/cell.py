@@ -100,6 +100,9 @@ class Body:
     com: tuple[float, float, float] = (0.0, 0.0, 0.0)
     inertia: tuple[float, float, float] | None = None
     model: str = ""  # "file.gdp:Solid"
+    #: a threaded hole (x, y in the body's frame, entrance height above the body's origin,
+    #: radius, m; rate N·m per degree past seating): see robolang.backends.thread
+    thread: tuple[float, float, float, float, float] | None = None
 
 
 @dataclass(frozen=True)
@@ -426,6 +429,18 @@ def _gdp_body(b: dict[str, Any], where: str, length: units.Unit, angle: units.Un
     inertia = None if props is None else tuple(float(v) for v in props.inertia.diagonal())
     stiffness = b.get("stiffness_N_per_mm")
     damping = b.get("damping_N_s_per_mm")
+    thread = None
+    if "thread" in b:
+        t = b["thread"]
+        if not isinstance(t, dict) or not {"diameter", "top", "torque_N_m_per_deg"} <= set(t):
+            raise CellError(f"{where}: thread = {{ at = [x, y], top = …, diameter = …, "
+                            "torque_N_m_per_deg = … }")
+        tx, ty = (_number(v, where, "thread.at") * length.scale for v in t.get("at", [0, 0]))
+        thread = (tx, ty, _number(t["top"], where, "thread.top") * length.scale,
+                  _number(t["diameter"], where, "thread.diameter") * length.scale / 2,
+                  _number(t["torque_N_m_per_deg"], where, "thread.torque_N_m_per_deg"))
+        if thread[3] <= 0 or thread[4] <= 0:
+            raise CellError(f"{where}: the thread's diameter and torque rate must be positive")
     return Body(str(b["name"]).lower(), "gdp", (size[0], size[1], size[2]), pose,
                 mass=0.0 if props is None else props.mass,
                 friction=_number(b.get("friction", 0.8), where, "friction"),
@@ -434,7 +449,7 @@ def _gdp_body(b: dict[str, Any], where: str, length: units.Unit, angle: units.Un
                 color=rgba, concave=props is None, line=line, solid=solid,
                 com=(com[0], com[1], com[2]),
                 inertia=None if inertia is None else (inertia[0], inertia[1], inertia[2]),
-                model=f"{path.name}:{b['solid']}")
+                model=f"{path.name}:{b['solid']}", thread=thread)
 
 
 _GDP_CACHE: dict[tuple[Path, float], Any] = {}

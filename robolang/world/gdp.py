@@ -455,9 +455,9 @@ def build(source: SourceFile) -> Model:
     return Model(dict(interp.solids), tuple(p.name for p in interp.procs.values()), {source.name: source})
 
 
-def build_file(path: Path) -> Model:
+def build_file(path: str | Path) -> Model:
     """Read and run a GDP file; raises OSError if unreadable, RobolangError for mistakes in it."""
-    return build(SourceFile.read(path))
+    return build(SourceFile.read(Path(path), str(path)))
 
 
 def build_text(text: str, name: str = "<gdp>") -> Model:

@@ -14,7 +14,7 @@ from robolang.runtime.run import execute
 from robolang.source import SourceFile
 from robolang.task import planner
 from robolang.task.language import parse
-from robolang.task.synth import check_state, synthesize
+from robolang.task.synth import check_state, synthesize, verify
 from robolang.task.world import World
 from robolang.workcell.cell import load_cell
 from tests.conftest import REPO
@@ -71,8 +71,12 @@ def test_syntax_errors_have_places() -> None:
     ("ACHIEVE C;\n", "E922", 2, "no STATE C"),
     (STATE_A.replace("Bloque3_cara1 AGAINST Mesa", "Bloque3_cara1 AGAINST Bloque2_cara3")
      + "ACHIEVE A FROM A;\n", "E926", 2, "does not start in state A"),
-    ("DRIVE IN Bloque1 AT Bloque1_cara3 SUCH THAT TORQUE IS EQ 1 N_m USING mano;\n", "E927", 2,
-     "DRIVE IN is not synthesised"),
+    ("DRIVE IN Bloque1 AT Bloque1_cara3 SUCH THAT TORQUE IS EQ 1 N_m USING mano;\n", "E929", 2,
+     "N_m is not a unit of torque"),
+    ("DRIVE IN Bloque1 AT Bloque1_cara3 SUCH THAT TORQUE IS EQ 1 newton_meters USING mano;\n", "E927", 2,
+     "not in a threaded hole"),
+    ("DRIVE IN Bloque1 AT Bloque2_cara3 SUCH THAT TORQUE IS EQ 1 newton_meters USING mano;\n", "E922", 2,
+     "not a face of Bloque1"),
 ])
 def test_bad_goals_say_which_relation_fails(body: str, code: str, line: int, words: str) -> None:
     errors = _errors(body)
@@ -152,10 +156,75 @@ def test_cli_synth_and_run(tmp_path: Path) -> None:
     run = subprocess.run([sys.executable, "-m", "robolang", "run", task], capture_output=True, text=True,
                          timeout=300)
     assert run.returncode == 0, run.stderr
-    assert "goal B: 3 of 3 relations hold" in run.stderr
+    assert "bloques.task: 3 of 3 task relations hold at the end" in run.stderr
     bad = tmp_path / "bad.task"
     bad.write_text('WORLD "bloques";\nSTATE B: (Bloque3_cara7 AGAINST Mesa);\nACHIEVE B;\n', encoding="utf-8")
     failed = subprocess.run([sys.executable, "-m", "robolang", "synth", str(bad)], capture_output=True,
                             text=True, timeout=120)
     assert failed.returncode == 1 and f"{bad}:2:11: error[E922]" in failed.stderr
     assert "Traceback" not in failed.stderr
+
+
+def _run_watching(program: str, cell: object, watched: str) -> tuple[object, list[tuple[str, str]]]:
+    """Run AL in PyBullet, recording every contact of the body ``watched`` with anything."""
+    import pybullet as p
+
+    from robolang.al import check_text
+    from robolang.backends.bullet import BulletBackend
+    from robolang.runtime.executor import Executor
+
+    checked = check_text(program, "task.al")
+    assert checked.ok, checked.diagnostics
+    world = BulletBackend(cell)  # type: ignore[arg-type]
+    touched: list[tuple[str, str]] = []
+    step = world._step_once
+
+    def watching() -> None:
+        step()
+        for cp in p.getContactPoints(bodyA=world.bodies[watched], physicsClientId=world.client):
+            touched.append((watched, world.names.get(cp[2], str(cp[2]))))
+
+    world._step_once = watching  # type: ignore[method-assign]
+    try:
+        run = Executor(checked.program, world, cell, sources=checked.sources).run()  # type: ignore[arg-type]
+    finally:
+        world.close()
+    return run, sorted(set(touched))
+
+
+def test_the_seeds_bolt_task_seats_the_bolt_and_reaches_the_torque() -> None:
+    task = parse(SourceFile.read(REPO / "programs" / "task" / "tornillo.task"))
+    assert [w.code for w in task.warnings] == ["W920"]  # "12,0 IN_LBS", as on the slide
+    result = synthesize(task)
+    assert "{ PLACE tornillo ON bloque (" in result.program and "{ DRIVE IN tornillo AT" in result.program
+    assert "ON ABS(TORQUE(Z)) > 12*in_lbs DO STOP" in result.program
+    run, _ = _run_watching(result.program, result.cell, "bloque")
+    assert run.status == "ok", run.message  # it aborts when the torque is not reached
+    printed = [e.text for e in run.events if e.kind == "print"]
+    torque = float(printed[-1].split()[1])
+    assert torque >= 12 * 0.0254 * 4.4482216152605  # 12 in·lb = 1.356 N·m
+    tip = run.objects["tornillo"][:3, 3]
+    assert tip == pytest.approx([18 * 0.0254, 15 * 0.0254, 2 * 0.0254], abs=0.001)  # 1 in down the hole
+    assert all(why is None for _, why in verify(result, dict(run.objects)))
+
+
+def test_free_motion_around_the_wall_between_feeder_and_block_touches_nothing() -> None:
+    task = parse(SourceFile.read(REPO / "programs" / "task" / "tornillo_muro.task"))
+    result = synthesize(task)
+    assert "free motion: RRT-Connect" in result.program
+    run, touched = _run_watching(result.program, result.cell, "muro")
+    assert run.status == "ok", run.message
+    assert touched == []  # nothing — arm, hand or bolt — touched the wall
+    assert all(why is None for _, why in verify(result, dict(run.objects)))
+
+
+TASKS = sorted((REPO / "programs" / "task").glob("*.task"))
+
+
+@pytest.mark.parametrize("path", TASKS, ids=[p.name for p in TASKS])
+def test_every_shipped_task_synthesises_to_a_program_that_checks(path: Path) -> None:
+    from robolang.al import check_text
+
+    result = synthesize(parse(SourceFile.read(path)))
+    checked = check_text(result.program, path.stem + ".al")
+    assert checked.ok and not checked.diagnostics, checked.diagnostics
