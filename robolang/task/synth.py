@@ -29,6 +29,7 @@ import numpy as np
 
 from robolang.diagnostics import Diagnostic, RobolangError, error
 from robolang.session.source_text import al_pose
+from robolang.source import Span
 from robolang.spatial.rotation import rot_z
 from robolang.spatial.types import FloatArray
 from robolang.task import planner
@@ -92,6 +93,7 @@ class _Synth:
         self.body: list[str] = []
         self.decisions: list[str] = []
         self.seconds = 0.0
+        self.span: Span = task.source.end_span()  # the statement being synthesised
         self.placements: list[tuple[str, str, str, tuple[str, str] | None]] = []
         self.probe = Probe(cell, self.arm)
         self.max_open = self.spec.hand_range[1]
@@ -274,12 +276,7 @@ class _Synth:
         if s.movable:
             turn = _yaw(self.poses[support]) - _yaw(pose)
             r = rot_z(turn) @ pose[:3, :3]
-            centre = top.centroid.copy()
-            if align is not None:
-                fa = o.rep.face(align[0]).centroid
-                fb = self.world.placed(s, s.rep.face(align[1]), self.poses[support]).centroid
-                centre[:2] = fb[:2] - (r @ (fa - b_local))[:2]
-            return [_pose(r, centre + np.array([0.0, 0.0, DROP]), b_local)]
+            return [_pose(r, top.centroid + np.array([0.0, 0.0, DROP]), b_local)]
         # on a fixed object (the table): where it started, else the nearest free spot
         start = self.world.bottom(o, self.world.start[obj])
         spots = [start.centroid.copy()] if start is not None else []
@@ -312,8 +309,9 @@ class _Synth:
             placed = solid.transformed(m)  # type: ignore[attr-defined]
             return float((placed.manifold ^ other.manifold).volume()) > 1e-13
 
-        if hits(hi):
-            raise RobolangError([error("E928", "the part does not fit there", self.task.source.end_span())])
+        if hits(hi):  # it would touch the support even well above it: a wrong alignment
+            raise RobolangError([error("E928", f"{self.world.label(obj)} cannot be lowered onto "
+                                       f"{self.world.label(support)} there", self.span)])
         for _ in range(50):  # bisection to well under a micrometre
             mid = (lo + hi) / 2
             if hits(mid):
@@ -420,7 +418,8 @@ class _Synth:
         return out
 
     def move(self, obj: str, support: str, title: str, x_face: str | None, y_face: str | None,
-             align: tuple[str, str] | None, span: object) -> None:
+             align: tuple[str, str] | None, span: Span) -> None:
+        self.span = span
         o = self.world.objects[obj]
         targets = self.destination(obj, support, x_face, y_face, align)
         if not targets:
