@@ -12,10 +12,11 @@ import contextlib
 import difflib
 import gc
 import sys
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from typing import Any
 
-from lark import Lark, Token, Transformer
+from lark import Lark, Token, Transformer, Tree
+from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 from lark.tree import Meta
 
 from robolang.diagnostics import Diagnostic, error, warning
@@ -54,6 +55,44 @@ def load_grammar(name: str, keywords: frozenset[str], starts: Iterable[str]) -> 
     )
 
 
+def meta_span(source: SourceFile, meta: Meta) -> Span:
+    """The span of a rule's Lark meta (an empty rule: the end of the file)."""
+    if getattr(meta, "empty", True):
+        return source.end_span()
+    return Span(source.name, meta.line, meta.column, meta.end_line, meta.end_column)
+
+
+def token_span(source: SourceFile, tok: Token) -> Span:
+    """The span of a token."""
+    line = tok.line or 1
+    col = tok.column or 1
+    return Span(source.name, line, col, tok.end_line or line, tok.end_column or col + len(tok))
+
+
+def node_span(source: SourceFile, node: Tree[Token] | Token) -> Span:
+    """The span of a token or of a rule's tree."""
+    return token_span(source, node) if isinstance(node, Token) else meta_span(source, node.meta)
+
+
+def syntax_error(exc: UnexpectedInput, source: SourceFile, code: str, readable: Mapping[str, str],
+                 listed: int, character_hint: Callable[[str], str | None], end_hint: str) -> Diagnostic:
+    """One diagnostic for a Lark syntax error in a small language (GDP, task files).
+
+    A character no token starts with (``character_hint`` may explain it), an unexpected token
+    with up to ``listed`` of the expected ones in words (``readable``), or the end of the file.
+    """
+    if isinstance(exc, UnexpectedCharacters):
+        span = Span(source.name, exc.line or 1, exc.column or 1, exc.line or 1, (exc.column or 1) + 1)
+        ch = source.text[exc.pos_in_stream] if exc.pos_in_stream is not None else "?"
+        return error(code, f"unexpected character {ch!r}", span, character_hint(ch))
+    if isinstance(exc, UnexpectedToken) and exc.token.type != "$END":
+        tok = exc.token
+        want = [readable.get(w, w) for w in sorted(exc.accepts or exc.expected)][:listed]
+        return error(code, f"unexpected '{tok}' here", token_span(source, tok),
+                     f"expected {' or '.join(want)}" if want else None)
+    return error(code, "the file ends in the middle of a statement", source.end_span(), hint=end_hint)
+
+
 class SpanTransformer(Transformer[Token, Any]):
     """A Lark transformer that knows its source file and makes spans of rules and tokens."""
 
@@ -62,14 +101,10 @@ class SpanTransformer(Transformer[Token, Any]):
         self.source = source
 
     def _span(self, meta: Meta) -> Span:
-        if getattr(meta, "empty", True):
-            return self.source.end_span()
-        return Span(self.source.name, meta.line, meta.column, meta.end_line, meta.end_column)
+        return meta_span(self.source, meta)
 
     def _tok(self, tok: Token) -> Span:
-        line = tok.line or 1
-        col = tok.column or 1
-        return Span(self.source.name, line, col, tok.end_line or line, tok.end_column or col + len(tok))
+        return token_span(self.source, tok)
 
 
 class Reporter:

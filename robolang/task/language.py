@@ -13,10 +13,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from lark import Lark, Token, Tree
-from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+from lark.exceptions import UnexpectedInput
 
 from robolang.diagnostics import Diagnostic, RobolangError, error, warning
-from robolang.frontend import load_grammar
+from robolang.frontend import load_grammar, node_span, syntax_error
 from robolang.source import SourceFile, Span
 
 KEYWORDS = frozenset("WORLD STATE ACHIEVE FROM PLACE ON SUCH THAT IS ALIGNED WITH DRIVE IN AT TORQUE USING "
@@ -102,33 +102,16 @@ class TaskFile:
     features: dict[str, Name] = field(default_factory=dict)  # FEATURE names (lower case) → face
 
 
-def _span(source: SourceFile, node: Tree[Token] | Token) -> Span:
-    if isinstance(node, Token):
-        line, col = node.line or 1, node.column or 1
-        return Span(source.name, line, col, node.end_line or line, node.end_column or col + 1)
-    m = node.meta
-    if getattr(m, "empty", True):
-        return source.end_span()
-    return Span(source.name, m.line, m.column, m.end_line, m.end_column)
+#: How task syntax errors name the tokens they expected.
+_READABLE = {"SEMICOLON": "';'", "NAME": "a name", "LPAR": "'('", "RPAR": "')'", "COLON": "':'",
+             "STRING": "a quoted cell name", "NUMBER": "a number"}
+
+
+_BAD_CHARACTER = "task files name features with letters, digits and _; comments start with --"
 
 
 def _syntax(exc: UnexpectedInput, source: SourceFile) -> Diagnostic:
-    if isinstance(exc, UnexpectedCharacters):
-        span = Span(source.name, exc.line or 1, exc.column or 1, exc.line or 1, (exc.column or 1) + 1)
-        ch = source.text[exc.pos_in_stream] if exc.pos_in_stream is not None else "?"
-        return error("E920", f"unexpected character {ch!r}", span,
-                     hint="task files name features with letters, digits and _; comments start with --")
-    if isinstance(exc, UnexpectedToken) and exc.token.type != "$END":
-        tok = exc.token
-        span = _span(source, tok)
-        want = sorted(exc.accepts or exc.expected)
-        readable = {"SEMICOLON": "';'", "NAME": "a name", "LPAR": "'('", "RPAR": "')'", "COLON": "':'",
-                    "STRING": "a quoted cell name", "NUMBER": "a number"}
-        shown = [readable.get(w, w) for w in want][:6]
-        return error("E920", f"unexpected '{tok}' here", span,
-                     f"expected {' or '.join(shown)}" if shown else None)
-    return error("E920", "the file ends in the middle of a statement", source.end_span(),
-                 hint="a ';' missing?")
+    return syntax_error(exc, source, "E920", _READABLE, 6, lambda _ch: _BAD_CHARACTER, "a ';' missing?")
 
 
 def parse(source: SourceFile) -> TaskFile:
@@ -144,15 +127,15 @@ def parse(source: SourceFile) -> TaskFile:
     features: dict[str, Name] = {}
 
     def name(tok: Token) -> Name:
-        return Name(str(tok), _span(source, tok))
+        return Name(str(tok), node_span(source, tok))
 
     for item in tree.children:
         assert isinstance(item, Tree)
         toks = [c for c in item.children if isinstance(c, Token) and c.type in ("NAME", "STRING")]
         if item.data == "world":
             if world is not None:
-                raise RobolangError([error("E921", "a task file names one WORLD", _span(source, item))])
-            world = Name(str(toks[0])[1:-1], _span(source, toks[0]))
+                raise RobolangError([error("E921", "a task file names one WORLD", node_span(source, item))])
+            world = Name(str(toks[0])[1:-1], node_span(source, toks[0]))
         elif item.data == "state":
             relations = []
             for rel in item.children:
@@ -161,8 +144,8 @@ def parse(source: SourceFile) -> TaskFile:
                     assert isinstance(left, Token) and isinstance(right, Token)
                     assert isinstance(word_tree, Tree)
                     word = str(word_tree.children[0]).upper()
-                    relations.append(Relation(name(left), word, name(right), _span(source, rel)))
-            st = State(name(toks[0]), tuple(relations), _span(source, item))
+                    relations.append(Relation(name(left), word, name(right), node_span(source, rel)))
+            st = State(name(toks[0]), tuple(relations), node_span(source, item))
             key = st.name.text.lower()
             if key in states:
                 raise RobolangError([error("E921", f"the state {st.name.text} is described twice",
@@ -170,10 +153,10 @@ def parse(source: SourceFile) -> TaskFile:
             states[key] = st
         elif item.data == "achieve":
             statements.append(Achieve(name(toks[0]), name(toks[1]) if len(toks) > 1 else None,
-                                      _span(source, item)))
+                                      node_span(source, item)))
         elif item.data == "place":
             aligned = (name(toks[2]), name(toks[3])) if len(toks) == 4 else None
-            statements.append(Place(name(toks[0]), name(toks[1]), aligned, _span(source, item)))
+            statements.append(Place(name(toks[0]), name(toks[1]), aligned, node_span(source, item)))
         elif item.data == "feature":
             alias, face = name(toks[0]), name(toks[1])
             if alias.text.lower() in features:
@@ -186,9 +169,10 @@ def parse(source: SourceFile) -> TaskFile:
             if len(digits) > 1:
                 warnings.append(warning("W920",
                                         f"'{digits[0]},{digits[1]}' read as {value:g} (a decimal comma)",
-                                        _span(source, amount), hint=f"write {digits[0]}.{digits[1]}"))
+                                        node_span(source, amount), hint=f"write {digits[0]}.{digits[1]}"))
             obj, at, unit, tool = toks
-            statements.append(Drive(name(obj), name(at), value, name(unit), name(tool), _span(source, item)))
+            statements.append(Drive(name(obj), name(at), value, name(unit), name(tool),
+                                    node_span(source, item)))
     return TaskFile(world, states, tuple(statements), source, tuple(warnings), features)
 
 

@@ -19,10 +19,10 @@ from pathlib import Path
 from typing import Any
 
 from lark import Lark, Token, Tree
-from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+from lark.exceptions import UnexpectedInput
 
 from robolang.diagnostics import Diagnostic, RobolangError, error
-from robolang.frontend import did_you_mean, load_grammar
+from robolang.frontend import did_you_mean, load_grammar, node_span, syntax_error
 from robolang.source import SourceFile, Span
 from robolang.world import solids as sd
 from robolang.world.solids import Solid, SolidError
@@ -111,13 +111,7 @@ class _Interpreter:
 
     # ---- places ----------------------------------------------------------------------
     def span(self, node: Tree[Token] | Token) -> Span:
-        if isinstance(node, Token):
-            line, col = node.line or 1, node.column or 1
-            return Span(self.source.name, line, col, node.end_line or line, node.end_column or col + 1)
-        meta = node.meta
-        if getattr(meta, "empty", True):
-            return self.source.end_span()
-        return Span(self.source.name, meta.line, meta.column, meta.end_line, meta.end_column)
+        return node_span(self.source, node)
 
     def fail(self, code: str, message: str, span: Span, hint: str | None = None) -> _Fail:
         return _Fail(error(code, message, span, hint))
@@ -412,24 +406,15 @@ class _Interpreter:
         self.complemented ^= {a}
 
 
+#: How GDP syntax errors name the tokens they expected.
+_READABLE = {"SEMICOLON": "';'", "RPAR": "')'", "LPAR": "'('", "COMMA": "','", "NAME": "a name",
+             "NUMBER": "a number", "END": "END", "COLON": "':'"}
+
+
 def _syntax(exc: UnexpectedInput, source: SourceFile) -> Diagnostic:
-    if isinstance(exc, UnexpectedCharacters):
-        span = Span(source.name, exc.line or 1, exc.column or 1, exc.line or 1, (exc.column or 1) + 1)
-        ch = source.text[exc.pos_in_stream] if exc.pos_in_stream is not None else "?"
-        hint = "GDP comments are /* … */" if ch in "{-" else None
-        return error("E900", f"unexpected character {ch!r}", span, hint)
-    if isinstance(exc, UnexpectedToken) and exc.token.type != "$END":
-        tok = exc.token
-        span = Span(source.name, tok.line or 1, tok.column or 1, tok.end_line or tok.line or 1,
-                    tok.end_column or (tok.column or 1) + 1)
-        expected = sorted(exc.accepts or exc.expected)
-        readable = {"SEMICOLON": "';'", "RPAR": "')'", "LPAR": "'('", "COMMA": "','", "NAME": "a name",
-                    "NUMBER": "a number", "END": "END", "COLON": "':'"}
-        want = [readable.get(e, e) for e in expected][:5]
-        hint = f"expected {' or '.join(want)}" if want else None
-        return error("E900", f"unexpected '{tok}' here", span, hint)
-    return error("E900", "the file ends in the middle of a statement", source.end_span(),
-                 hint="is an END or a ';' missing?")
+    return syntax_error(exc, source, "E900", _READABLE, 5,
+                        lambda ch: "GDP comments are /* … */" if ch in "{-" else None,
+                        "is an END or a ';' missing?")
 
 
 def parse_tree(source: SourceFile) -> Tree[Token]:

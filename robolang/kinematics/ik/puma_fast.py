@@ -2,7 +2,7 @@
 
 The same equations as the vectorised solver, written with ``math`` because numpy's per-call
 overhead (≈1 µs a call, ~100 calls) would make a single pose cost ~100 µs. The wrapping of
-``solve.wrap_into_limits`` is fused in: the shoulder and elbow joints, shared by the two
+``solve._wrap_fast`` is fused in: the shoulder and elbow joints, shared by the two
 wrist branches, are wrapped once, and a joint whose range admits one 2π shift of a principal
 angle is a bare range test. A differential test holds this path and the batched one to 1e-12
 on random poses.

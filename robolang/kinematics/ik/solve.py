@@ -46,22 +46,6 @@ def to_frame0_flange(robot: Robot, t: FloatArray) -> FloatArray:
     return out
 
 
-def wrap_into_limits(q: FloatArray, robot: Robot, ref: FloatArray) -> tuple[FloatArray, np.ndarray]:
-    """Each revolute joint → its 2π-equivalent within range nearest to ``ref``.
-
-    ``q`` (…, n), ``ref`` broadcastable to it. Returns the wrapped values and a mask (…) of
-    the rows whose every joint is within its range.
-    """
-    lower, upper, rev = robot.lower, robot.upper, robot.revolute
-    k_min = np.ceil((lower - LIMIT_EPS - q) / TWO_PI)
-    k_max = np.floor((upper + LIMIT_EPS - q) / TWO_PI)
-    k = np.clip(np.round((ref - q) / TWO_PI), k_min, k_max)
-    wrapped = np.where(rev, q + TWO_PI * k, q)
-    inside = np.where(rev, k_min <= k_max,
-                      (q >= lower - LIMIT_EPS) & (q <= upper + LIMIT_EPS))
-    return wrapped, np.all(inside, axis=-1)
-
-
 def _wrap_one(x: float, lo: float, hi: float, ref: float) -> float | None:
     k_min = math.ceil((lo - LIMIT_EPS - x) / TWO_PI)
     k_max = math.floor((hi + LIMIT_EPS - x) / TWO_PI)
@@ -119,11 +103,6 @@ def _wrap_fast(q: tuple[float, ...] | list[float], table: list[tuple[float, floa
         out.append(x)
         dist += (x - r) * (x - r)
     return out, inside, dist
-
-
-def _fast_rigid(t: FloatArray) -> bool:
-    """A cheap (pure-float) test that ``t`` is a rigid transform to 1e-6."""
-    return _rigid_rows(t) is not None
 
 
 def _rigid_rows(t: FloatArray) -> list[list[float]] | None:
@@ -455,11 +434,13 @@ def _solve_numeric(robot: Robot, t: FloatArray, ref: FloatArray, position_only: 
 
 
 def wrap_principal_batch(q: FloatArray, robot: Robot, ref: FloatArray) -> tuple[FloatArray, np.ndarray]:
-    """:func:`wrap_into_limits` for principal angles (the solvers' output), in place and faster.
+    """Each revolute joint of the solvers' principal angles → its 2π-equivalent within range nearest ``ref``.
 
-    Per joint, only the 2π shifts of :func:`_joint_table` can land a principal angle in range,
-    so a joint with one shift (most of them) is a range test and the others pick the nearest
-    of two or three. Invalid rows keep their principal values, as the single-pose path does.
+    ``q`` (…, n) is changed in place; returns it and a mask (…) of the rows whose every joint is
+    within its range. Per joint, only the 2π shifts of :func:`_joint_table` can land a
+    principal angle in range, so a joint with one shift (most of them) is a range test and the
+    others pick the nearest of two or three. Invalid rows keep their principal values, as the
+    single-pose path does.
     """
     inside = np.ones(q.shape[:-1], dtype=bool)
     for j, (lo, hi, shifts) in enumerate(_joint_table(robot)):
