@@ -232,10 +232,7 @@ class BulletBackend:
             self.dynamic[body.name] = uid
             self._com[body.name] = com
         if body.thread is not None:
-            tx, ty, top, radius, rate = body.thread
-            at = body.pose @ np.array([tx, ty, top, 1.0])
-            hole = thread_model.Thread(float(at[0]), float(at[1]), float(at[2]), radius, rate)
-            self.threads.append((uid, hole))
+            self.threads.append((uid, thread_model.of_body(body.pose, body.thread)))
 
     def _contact(self, uid: int, body: Body) -> None:
         """A body's friction and, when the cell gives them, its soft-contact stiffness and damping."""
@@ -332,14 +329,6 @@ class BulletBackend:
                     lin, ang = p.getBaseVelocity(uid, physicsClientId=c)
                     p.resetBaseVelocity(uid, lin, [ang[0], ang[1], 0.0], physicsClientId=c)
 
-    def thread_torque(self, name: str) -> float | None:
-        """The torque (N·m) the thread holding body ``name`` exerts now, if it is in one."""
-        uid = self.dynamic.get(name)
-        for (_hole, bolt), state in self.engaged.items():
-            if bolt == uid:
-                return state.torque
-        return None
-
     def wrench(self, arm: str) -> FloatArray:
         """Tared wrist wrench: environment on hand, station frame, torque about the tool point."""
         return self.arms[arm].wrench()
@@ -353,6 +342,16 @@ class BulletBackend:
 
     def detach(self, name: str) -> None:
         """See :meth:`attach`."""
+
+    def place_body(self, name: str, pose: FloatArray) -> None:
+        """Put movable body ``name`` at ``pose`` at once (a GDP body's: of its solid's frame), at rest."""
+        at = pose
+        com = self._com.get(name)
+        if com is not None:
+            at = pose.copy()
+            at[:3, 3] = pose[:3, :3] @ com + pose[:3, 3]
+        p.resetBasePositionAndOrientation(self.dynamic[name], at[:3, 3].tolist(), quaternion_xyzw(at[:3, :3]),
+                                          physicsClientId=self.client)
 
     def object_poses(self) -> Mapping[str, FloatArray]:
         """Poses of the cell's movable bodies (a GDP body's: of its solid's frame, not its COM)."""

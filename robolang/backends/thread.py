@@ -15,7 +15,7 @@ is not modelled (the program drives the bolt down itself, as in the seed's inser
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -41,7 +41,13 @@ class Engagement:
     last_yaw: float
     seated_at: float | None = None
     torque: float = 0.0
-    history: list[float] = field(default_factory=list)
+
+
+def of_body(pose: FloatArray, spec: tuple[float, float, float, float, float]) -> Thread:
+    """The thread a cell body at ``pose`` declares (``Body.thread``: x, y, top in its frame, radius, rate)."""
+    tx, ty, top, radius, rate = spec
+    at = pose @ np.array([tx, ty, top, 1.0])
+    return Thread(float(at[0]), float(at[1]), float(at[2]), radius, rate)
 
 
 def inside(thread: Thread, pose: FloatArray) -> bool:

@@ -24,7 +24,6 @@ from robolang.backends.quiet import quiet_stdout
 
 with quiet_stdout():
     import pybullet as p
-from robolang.spatial.rotation import quaternion_xyzw
 from robolang.spatial.types import FloatArray
 from robolang.workcell.cell import Cell
 
@@ -67,15 +66,8 @@ class Probe:
     def place_objects(self, poses: Mapping[str, FloatArray]) -> None:
         """Put the movable objects at ``poses`` (solid frames)."""
         for name, pose in poses.items():
-            uid = self.world.dynamic.get(name)
-            if uid is None:
-                continue
-            com = self.world._com.get(name)
-            at = pose.copy()
-            if com is not None:
-                at[:3, 3] = pose[:3, :3] @ com + pose[:3, 3]
-            p.resetBasePositionAndOrientation(uid, at[:3, 3].tolist(), quaternion_xyzw(at[:3, :3]),
-                                              physicsClientId=self.c)
+            if name in self.world.dynamic:
+                self.world.place_body(name, pose)
 
     def hold(self, name: str | None, tool_to_obj: FloatArray | None = None) -> None:
         """Carry object ``name`` (at ``tool_to_obj`` from the tool) in the checks, or nothing."""
@@ -92,14 +84,7 @@ class Probe:
             p.resetJointState(self.arm.uid, f, opening / 2, physicsClientId=self.c)
         if self.held is not None:
             uid, rel = self.held
-            pose = self.arm.robot.fk(q) @ rel
-            name = self.world.names[uid]
-            com = self.world._com.get(name)
-            if com is not None:
-                pose = pose.copy()
-                pose[:3, 3] = pose[:3, :3] @ com + pose[:3, 3]
-            p.resetBasePositionAndOrientation(uid, pose[:3, 3].tolist(), quaternion_xyzw(pose[:3, :3]),
-                                              physicsClientId=self.c)
+            self.world.place_body(self.world.names[uid], self.arm.robot.fk(q) @ rel)
 
     def collides(self, q: FloatArray, opening: float, ignore: str | None = None,
                  margin: float = MARGIN) -> str | None:

@@ -191,7 +191,7 @@ class _Synth:
     def drive(self, st: Drive) -> None:
         """DRIVE IN: take the part at the feature and turn it clockwise until the torque is reached."""
         from robolang.al.prelude import UNIT_NAMES
-        from robolang.backends.thread import Thread, inside
+        from robolang.backends.thread import inside, of_body
         from robolang.units import TORQUE
 
         x = self.world.obj(st.obj.text)
@@ -206,12 +206,7 @@ class _Synth:
                             hint="IN_LBS, in_oz, newton_meters, …")
         limit = st.torque * unit[1]
         pose = self.poses[x.name]
-        threads = [b for b in self.cell.bodies if b.thread is not None]
-        holes = []
-        for b in threads:
-            tx, ty, top, radius, rate = b.thread  # type: ignore[misc]
-            c = b.pose @ np.array([tx, ty, top, 1.0])
-            holes.append((b, Thread(float(c[0]), float(c[1]), float(c[2]), radius, rate)))
+        holes = [(b, of_body(b.pose, b.thread)) for b in self.cell.bodies if b.thread is not None]
         hole = next(((b, t) for b, t in holes if inside(t, pose)), None)
         if hole is None:
             raise self.fail("E927", f"{x.solid_name} is not in a threaded hole where DRIVE IN starts: "
@@ -349,6 +344,7 @@ class _Synth:
         ok: list[Grasp] = []
         rejected: list[str] = []
         done: set[tuple[str, str]] = set()
+        self.probe.place_objects(self.poses)  # for the finger-clearance checks of reach()
         for a in sides:
             for b in sides:
                 if a.face.name >= b.face.name or float(a.normal @ b.normal) > -0.999999:
@@ -409,8 +405,7 @@ class _Synth:
                 return f"{name.replace('_', ' ')}: {res.message or res.status.value}"
             q = res.q
             out[name] = q
-        self.probe.place_objects(self.poses)
-        for name in ("pick_above", "pick"):
+        for name in ("pick_above", "pick"):  # the probe has the objects where they are (grasps())
             hit = self.probe.collides(out[name], opening, ignore=obj, margin=GRASP_MARGIN)
             if hit is not None:
                 return (f"at the {name.replace('_', ' ')}: {hit} (the open fingers need "

@@ -124,16 +124,15 @@ class World:
         Any downward face counts, lowest first: a bolt in a hole rests on its head.
         """
         obj = self.objects[name]
+        tops = [(other.name, top) for other in self.objects.values() if other.name != name
+                for top in self.faces_facing(other, poses[other.name], up=True)]
         best: tuple[float, str, WorldFace, WorldFace] | None = None
         for base in self.faces_facing(obj, poses[name], up=False):
-            for other in self.objects.values():
-                if other.name == name:
-                    continue
-                for top in self.faces_facing(other, poses[other.name], up=True):
-                    gap = abs(top.centroid[2] - base.centroid[2])
-                    overlap = bool(np.all(np.minimum(base.hi, top.hi) > np.maximum(base.lo, top.lo)))
-                    if gap < CONTACT_TOL and overlap and (best is None or gap < best[0]):
-                        best = (gap, other.name, top, base)
+            for other_name, top in tops:
+                gap = abs(top.centroid[2] - base.centroid[2])
+                overlap = bool(np.all(np.minimum(base.hi, top.hi) > np.maximum(base.lo, top.lo)))
+                if gap < CONTACT_TOL and overlap and (best is None or gap < best[0]):
+                    best = (gap, other_name, top, base)
             if best is not None:
                 break
         return None if best is None else (best[1], best[2], best[3])
