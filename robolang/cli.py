@@ -363,6 +363,14 @@ def _check_outputs(args: argparse.Namespace) -> None:
             raise UsageError(f"{option} {value}: it is a folder")
 
 
+def _operator_line(_prompt: str) -> str:
+    """The operator's answer to a PROMPT, read from the terminal (empty at end of input)."""
+    try:
+        return input()
+    except EOFError:
+        return ""
+
+
 def _gui_wanted(args: argparse.Namespace) -> bool:
     """--gui with the PyBullet backend where there is a display (else a note, and headless)."""
     if not args.gui:
@@ -460,12 +468,6 @@ def _cmd_run(args: argparse.Namespace, on_result: Any = None) -> int:
         elif event.kind == "monitor" and args.trace:
             print(f"{event.t_s:9.3f} s  {event.file}:{event.line}  ** {event.text}", flush=True)
 
-    def read_line(_: str) -> str:
-        try:
-            return input()
-        except EOFError:
-            return ""
-
     # PROMPT reads the operator's line when a terminal is attached and no --answer was given
     interactive = sys.stdin.isatty() and not args.answer
     started = time.monotonic()
@@ -482,7 +484,7 @@ def _cmd_run(args: argparse.Namespace, on_result: Any = None) -> int:
     # the progress line: long runs on a terminal only, never with --quiet or --trace
     live = sys.stderr.isatty() and not args.quiet and not args.trace
     options = RunOptions(tick_hz=args.tick_hz, max_sim_time=args.max_sim_time, trace=args.trace,
-                         answers=tuple(args.answer or ()), read_line=read_line if interactive else None,
+                         answers=tuple(args.answer or ()), read_line=_operator_line if interactive else None,
                          progress=progress if live else None)
     try:
         gui = _gui_wanted(args)
@@ -575,14 +577,8 @@ def _cmd_repl(args: argparse.Namespace) -> int:
             session.guide_joints(())
             session.arm = previous
 
-    def read_line(prompt_text: str) -> str:
-        try:
-            return input()
-        except EOFError:
-            return ""
-
     options = RunOptions(pace=pace, answers=tuple(args.answer or ()), max_sim_time=args.max_sim_time,
-                         read_line=read_line if interactive and not args.answer else None,
+                         read_line=_operator_line if interactive and not args.answer else None,
                          guide=guide if interactive else None)
     try:
         session = Session(args.dialect, cell, args.backend, gui, options,
@@ -629,6 +625,7 @@ def _cmd_model(args: argparse.Namespace) -> int:
     from robolang.source import SourceFile
     from robolang.world.brep import brep
     from robolang.world.gdp import build
+    from robolang.world.solids import obj_text
 
     path = Path(args.file)
     if path.is_dir():
@@ -684,10 +681,8 @@ def _cmd_model(args: argparse.Namespace) -> int:
         if args.obj is not None:
             out = Path(args.obj) / f"{name}.obj"
             verts, tris, _, _ = solid.mesh()
-            text = [f"# {name} from {args.file} (robolang model), millimetres"]
-            text += [f"v {x * 1000:.9g} {y * 1000:.9g} {z * 1000:.9g}" for x, y, z in verts]
-            text += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in tris]
-            out.write_text("\n".join(text) + "\n", encoding="utf-8")
+            comment = f"{name} from {args.file} (robolang model), millimetres"
+            out.write_text(obj_text(verts * 1000, tris, comment), encoding="utf-8")
             entry["obj"] = str(out)
         doc["solids"].append(entry)
     if args.json:

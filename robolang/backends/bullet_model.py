@@ -198,9 +198,9 @@ def convex_parts(verts: FloatArray, tris: np.ndarray) -> Path:
     if out.is_file():
         return out
     source = folder / f"{key}.in.obj"
-    lines = [f"v {x:.9g} {y:.9g} {z:.9g}" for x, y, z in np.asarray(verts)]
-    lines += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in np.asarray(tris)]
-    source.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    from robolang.world.solids import obj_text
+
+    source.write_text(obj_text(verts, tris), encoding="utf-8")
     log = folder / f"{key}.log"
     from robolang.backends.quiet import quiet_stdout
 

@@ -8,7 +8,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from robolang.runtime.values import format_value
-from robolang.session.session import ArmWhere, JogState, Session, TaughtPoint
+from robolang.session.session import ArmWhere, JogState, Session, TaughtPoint, type_word
 from robolang.spatial.representations import rot_to_rpy
 from robolang.spatial.types import FloatArray
 
@@ -60,8 +60,6 @@ def vars_text(session: Session) -> str:
         return "no variables yet"
     lines = []
     for var, value in rows:
-        from robolang.session.session import type_word
-
         shown = "(no value yet)" if value is None else format_value(value, var.type)
         origin = "  [cell]" if var.from_cell else ""
         lines.append(f"{var.name:<14} {type_word(var.type):<18} {shown}{origin}")

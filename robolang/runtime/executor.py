@@ -440,9 +440,7 @@ class Executor:
             for m in list(self.motions):
                 self._stop(m)
             deadline = self.t + 10.0
-            while self.motions and self.t < deadline:
-                for task in self.tasks:
-                    task.wait = _Until(math.inf)  # nothing else runs meanwhile
+            while self.motions and self.t < deadline:  # idle ticks: no task runs meanwhile
                 self._advance_idle()
         except (KeyboardInterrupt, RuntimeFailure):
             pass

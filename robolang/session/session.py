@@ -340,18 +340,17 @@ class Session:
     # ---- teaching ----------------------------------------------------------------------
     def here(self, name: str) -> Outcome:
         """``HERE name``: a variable holding the arm's pose now, and a taught point."""
-        robot = self.cell.arms[self.arm].robot
         if self.dialect == "al":
             text = f"FRAME {name}; {name} ← INPUT({self.arm});"
         else:
             text = f"{name}: NEW WHERE();"
-        q = self._world.backend.joint_positions(self.arm)
-        outcome = self.submit(text, f"<HERE {name}>")
+        outcome = self.submit(text, f"<HERE {name}>")  # (no motion: the arm is where it was)
         if outcome.exit_code == 0:
-            self._add_point(TaughtPoint(name, self.arm, robot.fk(q), q.copy()))
+            self._teach_from_variable(name, self.arm)
         return outcome
 
     def _teach_from_variable(self, name: str, arm: str) -> None:
+        """Add a taught point ``name``: where ``arm`` is now."""
         if arm.lower() not in self.cell.arms:
             return
         spec = self.cell.arms[arm.lower()]

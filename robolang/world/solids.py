@@ -149,6 +149,14 @@ class Solid:
         return Solid(out, {**self.primitives, **other.primitives}, pieces)
 
 
+def obj_text(verts: FloatArray, tris: np.ndarray, comment: str | None = None) -> str:
+    """A triangle mesh as Wavefront .obj text (vertices to 9 significant digits, faces 1-based)."""
+    lines = [f"# {comment}"] if comment else []
+    lines += [f"v {x:.9g} {y:.9g} {z:.9g}" for x, y, z in np.asarray(verts)]
+    lines += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in np.asarray(tris)]
+    return "\n".join(lines) + "\n"
+
+
 # ---- primitives ------------------------------------------------------------------------
 def _solid(name: str, kind: str, verts: FloatArray, tris: list[tuple[int, int, int]],
            face_of: list[int]) -> Solid:
