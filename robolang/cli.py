@@ -3,12 +3,14 @@
 Numbers on the command line are the seed's convention: degrees and millimetres in and out
 (prismatic joints in millimetres). Exit codes: 0 success, 1 the program has errors
 (``check``), 2 bad arguments or an unreadable file (one-line message, never a traceback),
-3 no IK solution, 70 internal error.
+3 no IK solution or a run-time error, 70 internal error, 74 an output file that could not be
+written, 130/143 SIGINT/SIGTERM.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import math
 import os
@@ -29,10 +31,35 @@ EXIT_PROGRAM_ERROR = 1
 EXIT_USAGE = 2
 EXIT_NO_SOLUTION = 3
 EXIT_INTERNAL = 70
+EXIT_OUTPUT = 74  # sysexits' EX_IOERR: an output file could not be written (disk full, permissions)
 
 
 class UsageError(Exception):
     """A bad argument or input file; the message is printed as one line, exit 2."""
+
+
+class OutputError(Exception):
+    """An output file could not be written (disk full, no permission); one line, exit 74."""
+
+
+def write_output(path: str, text: str, option: str | None = None) -> None:
+    """Write a text output file; a failure removes what was half written and is an OutputError."""
+    from pathlib import Path
+
+    target = Path(path)
+    try:
+        target.write_text(text, encoding="utf-8")
+    except OSError as exc:
+        with contextlib.suppress(OSError):
+            if target.is_file():
+                target.unlink()
+        what = f"{option} {path}" if option else path
+        raise OutputError(f"cannot write {what}: {exc.strerror or exc}") from None
+
+
+def strict_json(doc: object) -> str:
+    """``doc`` as strict JSON (RFC 8259: no NaN or Infinity, which strict readers reject)."""
+    return json.dumps(doc, indent=2, ensure_ascii=False, allow_nan=False) + "\n"
 
 
 class _Parser(argparse.ArgumentParser):
@@ -175,11 +202,7 @@ def _cmd_urdf(args: argparse.Namespace) -> int:
     if args.output is None:
         sys.stdout.write(text)
         return EXIT_OK
-    try:
-        with open(args.output, "w", encoding="utf-8") as fh:
-            fh.write(text)
-    except OSError as exc:
-        raise UsageError(f"cannot write {args.output}: {exc.strerror}") from None
+    write_output(args.output, text, "--output")
     print(f"wrote {args.output}", file=sys.stderr)
     return EXIT_OK
 
@@ -195,6 +218,7 @@ def _target_from_args(args: argparse.Namespace) -> FloatArray:
         values = [_number(t, f"--matrix value {i + 1}") for i, t in enumerate(args.matrix)]
         t = np.array(values).reshape(4, 4)
         t[:3, 3] /= 1000.0
+        _bounded_position(t[:3, 3], "--matrix")
         try:
             return require_rigid_transform(t)
         except ValueError as exc:
@@ -204,7 +228,21 @@ def _target_from_args(args: argparse.Namespace) -> FloatArray:
     x, y, z, a, b, c = (_number(t, f"{flag} value {i + 1}") for i, t in enumerate(spec))
     angles = (math.radians(a), math.radians(b), math.radians(c))
     rot = rpy_to_rot(*angles) if args.pose is not None else euler_zyz_to_rot(*angles)
+    _bounded_position((x / 1000.0, y / 1000.0, z / 1000.0), flag)
+    if max(abs(a), abs(b), abs(c)) > _MAX_ANGLE_DEG:
+        raise UsageError(f"{flag}: angles must be within ±{_MAX_ANGLE_DEG:g} deg")
     return homogeneous(rot, (x / 1000.0, y / 1000.0, z / 1000.0))
+
+
+#: The farthest target position ``ik`` takes (m): far beyond any arm, well inside float range.
+_MAX_POSITION_M = 1e6
+#: The largest angle ``ik --pose/--euler`` takes (deg); beyond it a double cannot hold a fraction of a degree.
+_MAX_ANGLE_DEG = 1e9
+
+
+def _bounded_position(p: Sequence[float] | FloatArray, flag: str) -> None:
+    if max(abs(float(v)) for v in p) > _MAX_POSITION_M:
+        raise UsageError(f"{flag}: the position must be within ±{_MAX_POSITION_M * 1000:g} mm")
 
 
 def _config_json(cfg: object) -> dict[str, str | None]:
@@ -346,7 +384,7 @@ _OUTPUTS = (("snapshot", ".png"), ("video", ".gif"), ("save", ".rrd"), ("report"
 
 
 def _check_outputs(args: argparse.Namespace) -> None:
-    """Every output file option names a file of its kind in a folder that exists."""
+    """Every output file option names a file of its kind that can be written (tried at once)."""
     from pathlib import Path
 
     for name, suffix in _OUTPUTS:
@@ -356,11 +394,21 @@ def _check_outputs(args: argparse.Namespace) -> None:
         option = f"--{name}"
         if not value.lower().endswith(suffix):
             raise UsageError(f"{option} writes a {suffix} file, not {value}")
-        folder = Path(value).resolve().parent
+        target = Path(value)
+        folder = target.resolve().parent
         if not folder.is_dir():
             raise UsageError(f"{option} {value}: the folder {folder} does not exist")
-        if Path(value).is_dir():
+        if target.is_dir():
             raise UsageError(f"{option} {value}: it is a folder")
+        existed = target.exists()
+        try:
+            with target.open("ab"):
+                pass
+        except OSError as exc:
+            raise UsageError(f"{option} {value}: cannot write there ({exc.strerror or exc})") from None
+        if not existed:
+            with contextlib.suppress(OSError):
+                target.unlink()
 
 
 def _operator_line(_prompt: str) -> str:
@@ -381,7 +429,68 @@ def _gui_wanted(args: argparse.Namespace) -> bool:
     return False
 
 
+class _RunReport:
+    """``run --report``: written once on every path, a failure before the run included."""
+
+    def __init__(self, args: argparse.Namespace, cell_name: str | None) -> None:
+        self.path: str | None = args.report
+        self.program: str = getattr(args, "shown_as", None) or args.file
+        self.backend: str = args.backend
+        self.cell_name = cell_name
+        self.written = False
+
+    def write(self, doc: dict[str, object]) -> None:
+        """Write ``doc`` (an OutputError if the file cannot be written)."""
+        if self.path is None or self.written:
+            return
+        self.written = True
+        write_output(self.path, strict_json(doc), "--report")
+
+    def failed(self, status: str, message: str, code: int,
+               diagnostics: Sequence[dict[str, object]] = ()) -> None:
+        """The report of a run that did not take place (or was cut short before it had a result)."""
+        from robolang.runtime.report import not_run_report
+
+        with contextlib.suppress(OutputError):  # the failure itself is what the user must see
+            self.write(not_run_report(self.program, self.backend, self.cell_name, status, message, code,
+                                      list(diagnostics)))
+
+
 def _cmd_run(args: argparse.Namespace, on_result: Any = None) -> int:
+    """``robolang run``: check, run, report — the report is written however the command ends."""
+    import signal
+
+    from robolang.runtime.errors import Interrupted
+    from robolang.runtime.run import DEFAULT_CELLS
+
+    dialect = args.dialect or os.path.splitext(args.file)[1].lower().lstrip(".")
+    sink = _RunReport(args, args.cell or DEFAULT_CELLS.get(dialect))
+
+    def terminate(signum: int, _frame: object) -> None:
+        raise Interrupted(signum)
+
+    previous = signal.signal(signal.SIGTERM, terminate)
+    try:
+        return _run_program(args, dialect, sink, on_result)
+    except UsageError as exc:
+        if not str(exc).startswith("--report"):
+            sink.failed("error", str(exc), EXIT_USAGE)
+        raise
+    except KeyboardInterrupt as exc:  # SIGINT, or SIGTERM through the handler above, before a result
+        signum = exc.signum if isinstance(exc, Interrupted) else signal.SIGINT
+        sink.failed("interrupted", f"interrupted by {signal.Signals(signum).name}", 128 + signum)
+        print(f"{args.file}: interrupted by {signal.Signals(signum).name}", file=sys.stderr)
+        return 128 + signum
+    except OutputError:
+        raise
+    except Exception:
+        sink.failed("error", "internal error", EXIT_INTERNAL)
+        raise
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _run_program(args: argparse.Namespace, dialect: str, sink: _RunReport, on_result: Any) -> int:
     from pathlib import Path
 
     from robolang.diagnostics import render_all
@@ -392,11 +501,12 @@ def _cmd_run(args: argparse.Namespace, on_result: Any = None) -> int:
     from robolang.workcell.cell import CellError, load_cell
 
     path = Path(args.file)
-    dialect = args.dialect or path.suffix.lower().lstrip(".")
+    if args.report:
+        _check_outputs(argparse.Namespace(report=args.report))  # first: every failure after it is reported
     if path.is_dir():
         raise UsageError(f"cannot read {args.file}: it is a folder")
-    if dialect == "task":
-        return _run_task(args)
+    if dialect == "task" and not getattr(args, "shown_as", None):
+        return _run_task(args, sink)
     if dialect not in ("al", "aml"):
         raise UsageError(
             f"{args.file}: cannot tell the language from the extension; use .al or .aml, or --dialect")
@@ -423,22 +533,7 @@ def _cmd_run(args: argparse.Namespace, on_result: Any = None) -> int:
             cell = cell.without(name.lower())
     except CellError as exc:
         raise UsageError(str(exc)) from None
-    report_path = Path(args.report) if args.report else None
-
-    def write_report(doc: dict[str, object]) -> None:
-        if report_path is not None:
-            try:
-                report_path.write_text(json.dumps(doc, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
-            except OSError as exc:
-                print(f"robolang: error: cannot write the report {report_path}: {exc.strerror}",
-                      file=sys.stderr)
-
-    def failed_report(status: str, message: str, code: int,
-                      diagnostics: list[dict[str, object]]) -> dict[str, object]:
-        return {"program": args.file, "backend": args.backend, "cell": cell.name, "status": status,
-                "message": message, "exit_code": code, "sim_time_s": 0.0, "statements_executed": 0,
-                "final": None, "arms": {}, "objects": {}, "events": [], "diagnostics": diagnostics}
-
+    sink.cell_name = cell.name
     try:
         program, diagnostics, sources = check_for_run(path, dialect, args.robot, cell)
     except FileNotFoundError:
@@ -453,8 +548,8 @@ def _cmd_run(args: argparse.Namespace, on_result: Any = None) -> int:
         print(file=sys.stderr)
     errors = [d for d in diagnostics if d.is_error]
     if errors or program is None:
-        write_report(failed_report("error", f"{len(errors)} error(s) before running", EXIT_PROGRAM_ERROR,
-                                   [d.to_json() for d in diagnostics]))
+        sink.failed("error", f"{len(errors)} error(s) before running", EXIT_PROGRAM_ERROR,
+                    [d.to_json() for d in diagnostics])
         print(f"{args.file}: {len(errors)} error{'s' if len(errors) != 1 else ''}; not run", file=sys.stderr)
         return EXIT_PROGRAM_ERROR
 
@@ -486,52 +581,48 @@ def _cmd_run(args: argparse.Namespace, on_result: Any = None) -> int:
     options = RunOptions(tick_hz=args.tick_hz, max_sim_time=args.max_sim_time, trace=args.trace,
                          answers=tuple(args.answer or ()), read_line=_operator_line if interactive else None,
                          progress=progress if live else None)
+    gui = _gui_wanted(args)
     try:
-        gui = _gui_wanted(args)
-        import signal
-
-        from robolang.runtime.errors import Interrupted
-
-        def terminate(signum: int, _frame: object) -> None:
-            raise Interrupted(signum)
-
-        previous = signal.signal(signal.SIGTERM, terminate)
-        try:
-            save = Path(args.save) if args.save else None
-            result: RunResult = execute(
-                program, cell, args.backend, options, show, sources, gui=gui, save=save,
-                snapshot=Path(args.snapshot) if args.snapshot else None,
-                video=Path(args.video) if args.video else None, fps=args.fps,
-                trajectory=Path(args.trajectory) if args.trajectory else None,
-                camera=(args.camera[0], args.camera[1], args.camera[2] / 1000) if args.camera else None,
-                check_diagnostics=tuple(diagnostics))
-        finally:
-            signal.signal(signal.SIGTERM, previous)
+        save = Path(args.save) if args.save else None
+        result: RunResult = execute(
+            program, cell, args.backend, options, show, sources, gui=gui, save=save,
+            snapshot=Path(args.snapshot) if args.snapshot else None,
+            video=Path(args.video) if args.video else None, fps=args.fps,
+            trajectory=Path(args.trajectory) if args.trajectory else None,
+            camera=(args.camera[0], args.camera[1], args.camera[2] / 1000) if args.camera else None,
+            check_diagnostics=tuple(diagnostics))
     except CellError as exc:
-        write_report(failed_report("error", str(exc), EXIT_USAGE, []))
         raise UsageError(str(exc)) from None
-    except Exception:
-        write_report(failed_report("error", "internal error", EXIT_INTERNAL, []))
-        raise
+    except OSError as exc:  # a recording, picture or joint log that could not be written
+        where = f" {exc.filename}" if exc.filename else ""
+        message = f"cannot write{where}: {exc.strerror or exc}"
+        sink.failed("error", message, EXIT_OUTPUT)
+        raise OutputError(message) from None
     if shown[0]:
         print("\r" + " " * 100 + "\r", end="", file=sys.stderr, flush=True)
-    write_report(report(result, args.file, args.backend, cell.name))
+    report_failure: OutputError | None = None
+    try:
+        sink.write(report(result, sink.program, args.backend, cell.name))
+    except OutputError as exc:
+        report_failure = exc
     if on_result is not None:
         on_result(result)
     if result.diagnostics:
         print(render_all(result.diagnostics, sources), file=sys.stderr)
     summary = f"{result.sim_time:.3f} s simulated, {result.statements} statements"
-    shown = getattr(args, "shown_as", None) or args.file  # a task's synthesised program: the task
+    title = getattr(args, "shown_as", None) or args.file  # a task's synthesised program: the task
     if result.status == "aborted":
         event = result.events[-1] if result.events else None
         where = f" at {event.file}:{event.line}" if event else ""
-        print(f"{shown}: aborted{where}: {result.message} ({summary})", file=sys.stderr)
+        print(f"{title}: aborted{where}: {result.message} ({summary})", file=sys.stderr)
     elif result.status == "error":
-        print(f"{shown}: run-time error ({summary})", file=sys.stderr)
+        print(f"{title}: run-time error ({summary})", file=sys.stderr)
     elif result.status == "interrupted":
-        print(f"{shown}: {result.message} ({summary})", file=sys.stderr)
+        print(f"{title}: {result.message} ({summary})", file=sys.stderr)
     else:
-        print(f"{shown}: ok ({summary})", file=sys.stderr)
+        print(f"{title}: ok ({summary})", file=sys.stderr)
+    if report_failure is not None:
+        raise report_failure
     return result.exit_code
 
 
@@ -682,7 +773,7 @@ def _cmd_model(args: argparse.Namespace) -> int:
             out = Path(args.obj) / f"{name}.obj"
             verts, tris, _, _ = solid.mesh()
             comment = f"{name} from {args.file} (robolang model), millimetres"
-            out.write_text(obj_text(verts * 1000, tris, comment), encoding="utf-8")
+            write_output(str(out), obj_text(verts * 1000, tris, comment), "--obj")
             entry["obj"] = str(out)
         doc["solids"].append(entry)
     if args.json:
@@ -732,8 +823,6 @@ def _synthesize(path_text: str, cell_name: str | None) -> tuple[Any, int]:
 
 
 def _cmd_synth(args: argparse.Namespace) -> int:
-    from pathlib import Path
-
     result, code = _synthesize(args.file, args.cell)
     if result is None:
         return code
@@ -741,16 +830,13 @@ def _cmd_synth(args: argparse.Namespace) -> int:
         print(f"  {line}", file=sys.stderr)
     print(f"{args.file}: synthesised for the cell '{result.cell.name}'", file=sys.stderr)
     if args.output:
-        try:
-            Path(args.output).write_text(result.program, encoding="utf-8")
-        except OSError as exc:
-            raise UsageError(f"cannot write {args.output}: {exc.strerror or exc}") from None
+        write_output(args.output, result.program, "--output")
     else:
         print(result.program, end="")
     return EXIT_OK
 
 
-def _run_task(args: argparse.Namespace) -> int:
+def _run_task(args: argparse.Namespace, sink: _RunReport) -> int:
     """``robolang run FILE.task``: synthesise, run the AL, check the goal relations at the end."""
     import tempfile
     from pathlib import Path
@@ -759,21 +845,23 @@ def _run_task(args: argparse.Namespace) -> int:
 
     result, code = _synthesize(args.file, args.cell)
     if result is None:
+        sink.failed("error", "the task could not be synthesised", code)
         return code
-    folder = Path(tempfile.mkdtemp(prefix="robolang-task-"))
-    program = folder / (Path(args.file).stem + ".al")
-    program.write_text(result.program, encoding="utf-8")
-    task_file = args.file
-    args.file, args.cell, args.dialect = str(program), str(result.cell.source), "al"
-    args.shown_as = f"{task_file} (its synthesised AL)"
-    captured: dict[str, Any] = {}
-    code = _cmd_run(args, on_result=lambda r: captured.setdefault("result", r))
+    sink.cell_name = result.cell.name
+    with tempfile.TemporaryDirectory(prefix="robolang-task-") as folder:
+        program = Path(folder) / (Path(args.file).stem + ".al")
+        program.write_text(result.program, encoding="utf-8")
+        inner = argparse.Namespace(**vars(args))
+        inner.file, inner.cell, inner.dialect = str(program), str(result.cell.source), "al"
+        inner.shown_as = f"{args.file} (its synthesised AL)"
+        captured: dict[str, Any] = {}
+        code = _run_program(inner, "al", sink, lambda r: captured.setdefault("result", r))
     run = captured.get("result")
     if run is None or run.status != "ok":
         return code
     checks = verify(result, dict(run.objects))
     bad = [(what, why) for what, why in checks if why is not None]
-    print(f"{task_file}: {len(checks) - len(bad)} of {len(checks)} task relations hold at the end",
+    print(f"{args.file}: {len(checks) - len(bad)} of {len(checks)} task relations hold at the end",
           file=sys.stderr)
     for what, why in bad:
         print(f"  {what} does not: {why}", file=sys.stderr)
@@ -789,16 +877,24 @@ def _cmd_replay(args: argparse.Namespace) -> int:
     from robolang.runtime.run import make_backend
     from robolang.workcell.cell import CellError, load_cell
 
-    _check_outputs(args)
+    sink = _RunReport(args, args.cell)
+    if args.report:
+        _check_outputs(argparse.Namespace(report=args.report))
     try:
-        cell = load_cell(args.cell)
-    except CellError as exc:
-        raise UsageError(str(exc)) from None
-    path = Path(args.file)
-    try:
-        log = read_trajectory(path, cell)
-    except TrajectoryError as exc:
-        raise UsageError(str(exc)) from None
+        _check_outputs(args)
+        try:
+            cell = load_cell(args.cell)
+        except CellError as exc:
+            raise UsageError(str(exc)) from None
+        sink.cell_name = cell.name
+        path = Path(args.file)
+        try:
+            log = read_trajectory(path, cell)
+        except TrajectoryError as exc:
+            raise UsageError(str(exc)) from None
+    except UsageError as exc:
+        sink.failed("error", str(exc), EXIT_USAGE)
+        raise
     world = make_backend(cell, args.backend)
     recorders: list[Any] = []
     try:
@@ -815,14 +911,13 @@ def _cmd_replay(args: argparse.Namespace) -> int:
         try:
             result = replay(log, cell, world, path, recorder=Recorders(*recorders) if recorders else None)
         except TrajectoryError as exc:
+            sink.failed("error", str(exc), EXIT_USAGE)
             raise UsageError(str(exc)) from None
     finally:
         for r in recorders:
             r.close()
         world.close()
-    if args.report:
-        Path(args.report).write_text(json.dumps(report(result, args.file, args.backend, cell.name), indent=2)
-                                     + "\n", encoding="utf-8")
+    sink.write(report(result, args.file, args.backend, cell.name))
     print(f"{args.file}: {result.events[0].text} ({result.sim_time:.3f} s simulated)", file=sys.stderr)
     return EXIT_OK
 
@@ -963,6 +1058,11 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI with ``argv`` (default ``sys.argv[1:]``) and return the exit code."""
+    with _pipe_safe_output():
+        return _main(argv)
+
+
+def _main(argv: Sequence[str] | None) -> int:
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
@@ -973,11 +1073,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     except UsageError as exc:
         print(f"robolang: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
+    except OutputError as exc:
+        print(f"robolang: error: {exc}", file=sys.stderr)
+        return EXIT_OUTPUT
     except KeyboardInterrupt:
         print("robolang: interrupted", file=sys.stderr)
         return 130
-    except BrokenPipeError:
-        return EXIT_OK
     except Exception as exc:  # an interpreter bug, never a user mistake
         print(f"robolang: internal error, please report: {type(exc).__name__}: {exc}",
               file=sys.stderr)
@@ -986,3 +1087,55 @@ def main(argv: Sequence[str] | None = None) -> int:
         else:
             print("  (set ROBOLANG_DEBUG=1 for the traceback)", file=sys.stderr)
         return EXIT_INTERNAL
+
+
+class _PipeSafe:
+    """A text stream whose reader may go away (``robolang check f.al | head -1``).
+
+    After the first BrokenPipeError the stream's descriptor is pointed at /dev/null and later
+    output is dropped, so the command finishes and keeps its own exit code (a check with errors
+    is still 1), instead of ending at the first write.
+    """
+
+    def __init__(self, stream: Any) -> None:
+        self._stream = stream
+        self._broken = False
+
+    def write(self, text: str) -> int:
+        if not self._broken:
+            try:
+                return int(self._stream.write(text))
+            except BrokenPipeError:
+                self._break()
+        return len(text)
+
+    def flush(self) -> None:
+        if not self._broken:
+            try:
+                self._stream.flush()
+            except BrokenPipeError:
+                self._break()
+
+    def _break(self) -> None:
+        self._broken = True
+        with contextlib.suppress(OSError, ValueError, AttributeError):
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, self._stream.fileno())  # so that the interpreter's last flush succeeds
+            os.close(devnull)
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._stream, name)
+
+
+@contextlib.contextmanager
+def _pipe_safe_output() -> Any:
+    """Guard the process's real stdout and stderr (not a test's captured streams) for the call."""
+    saved = sys.stdout, sys.stderr
+    if sys.stdout is sys.__stdout__ and sys.stdout is not None:
+        sys.stdout = _PipeSafe(sys.stdout)
+    if sys.stderr is sys.__stderr__ and sys.stderr is not None:
+        sys.stderr = _PipeSafe(sys.stderr)
+    try:
+        yield
+    finally:
+        sys.stdout, sys.stderr = saved

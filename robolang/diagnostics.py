@@ -94,9 +94,22 @@ def _excerpt(span: Span, source: SourceFile | None) -> list[str]:
     else:
         end = max(len(text) + 1, start + 1)
     # Tabs are expanded the same way in the line and in the caret padding, as Lark does.
+    shown = text.expandtabs()
     lead = len(text[: start - 1].expandtabs())
     width = max(len(text[start - 1 : end - 1].expandtabs()), 1)
-    return [f"{gutter} | {text.expandtabs()}", f"{pad} | {' ' * lead}{'^' * width}"]
+    if len(shown) > _EXCERPT_WIDTH:  # a very long line: a window round the caret, marked with …
+        first = max(0, min(lead - _EXCERPT_WIDTH // 4, len(shown) - _EXCERPT_WIDTH))
+        cut = shown[first : first + _EXCERPT_WIDTH]
+        before = "…" if first > 0 else ""
+        after = "…" if first + _EXCERPT_WIDTH < len(shown) else ""
+        lead = lead - first + len(before)
+        width = max(1, min(width, _EXCERPT_WIDTH - (lead - len(before))))
+        shown = before + cut + after
+    return [f"{gutter} | {shown}", f"{pad} | {' ' * lead}{'^' * width}"]
+
+
+#: The widest source line a diagnostic shows whole; longer ones are cut round the caret.
+_EXCERPT_WIDTH = 160
 
 
 def render(diagnostic: Diagnostic, sources: Mapping[str, SourceFile]) -> str:

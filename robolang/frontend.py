@@ -15,13 +15,14 @@ import sys
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from typing import Any
 
+import lark
 from lark import Lark, Token, Transformer, Tree
-from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken, VisitError
 from lark.tree import Meta
 
 from robolang.diagnostics import Diagnostic, error, warning
 from robolang.ir import nodes as ir, types as t
-from robolang.resources import grammar_path
+from robolang.resources import grammar_path, private_cache_file
 from robolang.source import SourceFile, Span
 
 
@@ -42,7 +43,14 @@ def keyword_retyper(keywords: frozenset[str]) -> Callable[[Token], Token]:
 
 
 def load_grammar(name: str, keywords: frozenset[str], starts: Iterable[str]) -> Lark:
-    """The LALR parser of ``grammars/<name>.lark`` (its parse table is cached on disk)."""
+    """The LALR parser of ``grammars/<name>.lark`` (its parse table is cached on disk).
+
+    Building AL's table takes about a second, so Lark keeps it as a pickle, checked against a
+    hash of the grammar and the options. A pickle runs code when it is read, so the cache file
+    lives only in a folder that the user alone can write (:func:`private_cache_file`), never at
+    Lark's default, a predictable path in the shared temp folder that another user could plant.
+    """
+    cache = private_cache_file(f"{name}.lark-{lark.__version__}.cache")
     return Lark.open(
         str(grammar_path(name)),
         parser="lalr",
@@ -51,7 +59,7 @@ def load_grammar(name: str, keywords: frozenset[str], starts: Iterable[str]) -> 
         maybe_placeholders=False,
         lexer_callbacks={"NAME": keyword_retyper(keywords)},
         start=list(starts),
-        cache=True,  # a pickled parse table in the temp folder, keyed by a hash of the grammar
+        cache=str(cache) if cache is not None else False,
     )
 
 
@@ -155,6 +163,10 @@ def front_end_pass() -> Iterator[None]:
         yield
     except RecursionError:
         raise TooDeep from None
+    except VisitError as exc:  # Lark wraps what a transformer's rule method raised
+        if isinstance(exc.orig_exc, RecursionError):
+            raise TooDeep from None
+        raise
     finally:
         sys.setrecursionlimit(limit)
         if collecting:

@@ -8,8 +8,14 @@ marks a point, e.g. the end of the input for "missing END". Columns count charac
 
 from __future__ import annotations
 
+import errno
+import os
+import stat
 from dataclasses import dataclass, field
 from pathlib import Path
+
+#: The largest source file robolang reads (programs, REQUIREd files, cells, tasks, GDP, CSV logs).
+MAX_SOURCE_BYTES = 16 * 1024 * 1024
 
 
 @dataclass(frozen=True, slots=True)
@@ -48,8 +54,7 @@ class SourceFile:
     @staticmethod
     def read(path: Path, name: str | None = None) -> SourceFile:
         """Read a UTF-8 program file (a BOM is dropped); raises OSError / UnicodeDecodeError."""
-        text = path.read_text(encoding="utf-8-sig")
-        return SourceFile(name or str(path), text, path)
+        return SourceFile(name or str(path), read_text_file(path), path)
 
     def line(self, number: int) -> str:
         """Line ``number`` (1-based) without its newline; empty past the end."""
@@ -69,3 +74,28 @@ class SourceFile:
         last = len(self._lines)
         col = len(self._lines[-1]) + 1
         return Span(self.name, last, col, last, col)
+
+
+def read_text_file(path: Path, limit: int = MAX_SOURCE_BYTES) -> str:
+    """The UTF-8 text of a file a user named (a BOM is dropped).
+
+    Only regular files of at most ``limit`` bytes are read: a FIFO would block for ever and a
+    device such as ``/dev/zero`` never ends. Raises OSError (with ``strerror`` saying why, in
+    words a user can act on) or UnicodeDecodeError.
+    """
+    try:
+        info = os.stat(path)
+    except ValueError:  # os.stat refuses a name with a NUL character
+        raise OSError(errno.EINVAL, "the file name contains a NUL character") from None
+    if stat.S_ISDIR(info.st_mode):
+        raise IsADirectoryError(errno.EISDIR, "it is a folder")
+    if not stat.S_ISREG(info.st_mode):
+        raise OSError(errno.EINVAL, "it is not a regular file (a device, FIFO or socket)")
+    too_big = f"it is larger than {limit // (1024 * 1024)} MiB, the most robolang reads"
+    if info.st_size > limit:
+        raise OSError(errno.EFBIG, too_big)
+    with open(path, "rb") as f:
+        data = f.read(limit + 1)
+    if len(data) > limit:
+        raise OSError(errno.EFBIG, too_big)
+    return data.decode("utf-8-sig")

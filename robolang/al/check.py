@@ -13,6 +13,7 @@ from __future__ import annotations
 import dataclasses
 import difflib
 import itertools
+import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import TypeVar
@@ -227,6 +228,7 @@ class Checker(Reporter):
         self.dimensions: dict[str, Dim] = dict(DIMENSION_WORDS)
         self.monitor_uids = itertools.count(1)
         self._typo_index: dict[str, set[str]] = {}
+        self._long_names: dict[int, set[str]] = {}  # names too long for the index, by length
         self._dimension_spans: dict[str, Span] = {}
         self._bad_dimensions: set[str] = set()
         # Variables whose open dimension was fixed after they were first referenced: the IR is
@@ -289,7 +291,15 @@ class Checker(Reporter):
             self._index_name(ident.key)
 
     def _index_name(self, key: str) -> None:
-        """Remember a variable name for the typo check of later implicit declarations."""
+        """Remember a variable name for the typo check of later implicit declarations.
+
+        Names up to :data:`_INDEXED_LENGTH` characters go into the deletion index; a longer
+        name would cost memory quadratic in its length there (a 40 KB name: 1.6 GB), so it is
+        kept by length and compared directly (:func:`_one_edit_apart`).
+        """
+        if len(key) > _INDEXED_LENGTH:
+            self._long_names.setdefault(len(key), set()).add(key)
+            return
         for variant in _deletions(key):
             self._typo_index.setdefault(variant, set()).add(key)
 
@@ -302,8 +312,12 @@ class Checker(Reporter):
         if len(key) < 4:
             return None
         found: set[str] = set()
-        for variant in _deletions(key):
-            found |= self._typo_index.get(variant, set())
+        if len(key) >= _INDEXED_LENGTH:
+            for length in (len(key) - 1, len(key), len(key) + 1):
+                found |= {o for o in self._long_names.get(length, ()) if _one_edit_apart(o, key)}
+        if len(key) <= _INDEXED_LENGTH + 1:
+            for variant in _deletions(key):
+                found |= self._typo_index.get(variant, set())
         for other in sorted(found - {key}):
             if _strip_digits(other) != _strip_digits(key):
                 return other
@@ -1530,6 +1544,9 @@ class Checker(Reporter):
     def expr(self, node: n.Expr, allow_string: bool = False) -> ir.Expr:
         """Check an expression and return its IR (with type)."""
         if isinstance(node, n.Number):
+            if not math.isfinite(node.value):
+                too_big = f"the number {node.text[:40]} is too large: the largest is about 1.8e308"
+                return self.error("E106", too_big, node.span)
             return ir.Const(
                 node.value, t.ScalarType(None if node.value == 0 else DIMENSIONLESS), node.text, node.span
             )
@@ -2127,6 +2144,22 @@ def _is_unit_direction(value: ir.Expr) -> bool:
         if value.fn in ("neg_v", "v_wrt", "rot_mul_v"):
             return _is_unit_direction(value.args[0] if value.fn != "rot_mul_v" else value.args[1])
     return False
+
+
+#: The longest variable name kept in the typo check's deletion index (see ``_index_name``).
+_INDEXED_LENGTH = 32
+
+
+def _one_edit_apart(a: str, b: str) -> bool:
+    """``a`` and ``b`` are equal but for one substituted, inserted or deleted character: O(len)."""
+    if len(a) > len(b):
+        a, b = b, a
+    if len(b) - len(a) > 1:
+        return False
+    i = 0
+    while i < len(a) and a[i] == b[i]:
+        i += 1
+    return a[i + 1 :] == b[i + 1 :] if len(a) == len(b) else a[i:] == b[i + 1 :]
 
 
 def _deletions(word: str) -> set[str]:

@@ -98,6 +98,12 @@ class _Loader:
                     self._reject_nested(getattr(node, f.name))
 
     def _include(self, stmt: n.Require, base: Path) -> n.Included | None:
+        if any(ord(c) < 32 for c in stmt.path) or not stmt.path.strip():
+            self.result.diagnostics.append(
+                error("E504", f"REQUIRE {stmt.path!r}: a file name cannot be empty or hold control "
+                      "characters", stmt.span)
+            )
+            return None
         target = (base / stmt.path).resolve()
         if not self.allow_outside and not target.is_relative_to(self.root):
             self.result.diagnostics.append(

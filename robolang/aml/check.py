@@ -11,6 +11,7 @@ degrees are multiplied out per joint), so the executor sees the same motions as 
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -604,6 +605,9 @@ class AmlChecker(Reporter):
     # ---- expressions ------------------------------------------------------------------
     def expr(self, node: n.Expr, allow_string: bool = True) -> ir.Expr:
         if isinstance(node, n.Number):
+            if not math.isfinite(node.value):
+                too_big = f"the number {node.text[:40]} is too large: the largest is about 1.8e308"
+                return self.error("E106", too_big, node.span)
             return ir.Const(node.value, t.TRUTH, node.text, node.span)
         if isinstance(node, n.String):
             return ir.Const(node.value, t.STRING, "", node.span)

@@ -93,7 +93,6 @@ class BulletBackend:
         self.cell = cell
         with quiet_stdout():
             self.client = p.connect(p.GUI if gui else p.DIRECT)
-        self._tmp = tempfile.TemporaryDirectory(prefix="robolang-bullet-")
         c = self.client
         p.resetSimulation(physicsClientId=c)
         p.setGravity(0, 0, -9.81, physicsClientId=c)
@@ -116,12 +115,15 @@ class BulletBackend:
                 raise CellError(f"{cell.source}:{body.line}: body {body.name}: PyBullet cannot build it "
                                 f"({exc})") from None
         self.arms: dict[str, _Arm] = {}
-        for name, spec in cell.arms.items():
-            try:
-                self.arms[name] = _Arm(self, spec, Path(self._tmp.name) / f"{name}.urdf")
-            except ValueError as exc:
-                self.close()
-                raise CellError(f"{cell.source}: arm {name}: {exc}") from None
+        # PyBullet reads a URDF only while loading it: the files live just that long, so that a
+        # run killed later leaves nothing behind in the temp folder
+        with tempfile.TemporaryDirectory(prefix="robolang-bullet-") as folder:
+            for name, spec in cell.arms.items():
+                try:
+                    self.arms[name] = _Arm(self, spec, Path(folder) / f"{name}.urdf")
+                except ValueError as exc:
+                    self.close()
+                    raise CellError(f"{cell.source}: arm {name}: {exc}") from None
         self.time = 0.0
         for _ in range(int(0.25 / TIME_STEP)):  # settle bodies and the hand, then tare
             self._step_once()
@@ -396,14 +398,13 @@ class BulletBackend:
         return Camera(target, 1.25 * size, yaw=40.0, pitch=-25.0)
 
     def close(self) -> None:
-        """Disconnect and remove the generated files."""
+        """Disconnect from the physics server."""
         if self.client is not None and self.client >= 0:
             try:
                 p.disconnect(physicsClientId=self.client)
             except p.error:
                 pass
             self.client = -1
-        self._tmp.cleanup()
 
 
 class _Arm:

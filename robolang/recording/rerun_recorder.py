@@ -74,14 +74,15 @@ class RerunRecorder:
         self._monitor_rows: dict[str, tuple[list[float], list[list[float]]]] = {}
         self._trees: dict[str, object] = {}
         self._closed = False
-        self._tmp = tempfile.TemporaryDirectory(prefix="robolang-rrd-")
-        for name_, spec in cell.arms.items():
-            self._log_arm(name_, spec)
+        # the arms' URDF files are read while they are logged; a run killed later leaves none behind
+        with tempfile.TemporaryDirectory(prefix="robolang-rrd-") as folder:
+            for name_, spec in cell.arms.items():
+                self._log_arm(name_, spec, Path(folder))
         self._log_cell()
 
-    def _log_arm(self, name: str, spec: ArmSpec) -> None:
+    def _log_arm(self, name: str, spec: ArmSpec, folder: Path) -> None:
         rr = self._rr
-        urdf = Path(self._tmp.name) / f"{name}.urdf"
+        urdf = folder / f"{name}.urdf"
         urdf.write_text(_prefixed_urdf(arm_urdf(spec), name), encoding="utf-8")
         tree = rr.urdf.UrdfTree.from_file_path(str(urdf))
         tree.log_urdf_to_recording(self.rec)
@@ -176,7 +177,6 @@ class RerunRecorder:
         finally:
             self.rec.flush()
             self.rec.disconnect()
-            self._tmp.cleanup()
 
     def _send_columns(self) -> None:
         rr = self._rr

@@ -304,7 +304,10 @@ class Session:
         return "\n".join(lines) + "\n"
 
     def save(self, path: Path) -> None:
-        """Write :meth:`session_source` to ``path``."""
+        """Write :meth:`session_source` to ``path`` (a file of the session's dialect)."""
+        if path.suffix.lower() != f".{self.dialect}":
+            raise SessionError(f"{path}: the session is {self.dialect.upper()}: save it to a "
+                               f".{self.dialect} file")
         _write(path, self.session_source())
 
     # ---- recording ---------------------------------------------------------------------
@@ -312,6 +315,8 @@ class Session:
         """Record the session from now on to a rerun file (closing any earlier recording)."""
         from robolang.recording.rerun_recorder import RerunRecorder
 
+        if path.suffix.lower() != ".rrd":
+            raise SessionError(f"cannot record to {path}: a recording is a .rrd file")
         if path.parent and not path.parent.is_dir():
             raise SessionError(f"cannot record to {path}: the folder {path.parent} does not exist")
         self.record_off()
@@ -498,6 +503,18 @@ class Session:
 
 
 def _write(path: Path, text: str) -> None:
+    """Write a file the REPL makes; an existing file only if the REPL wrote it too (its header)."""
+    if path.is_dir():
+        raise SessionError(f"cannot write {path}: it is a folder")
+    if path.exists():
+        try:
+            with path.open("rb") as f:
+                head = f.read(200).decode("utf-8", "replace")
+        except OSError as exc:
+            raise SessionError(f"cannot write {path}: {exc.strerror or exc}") from None
+        if "robolang REPL" not in head.split("\n", 1)[0]:
+            raise SessionError(f"{path} exists and was not written by the REPL: remove it first, "
+                               "or choose another name")
     try:
         path.write_text(text, encoding="utf-8")
     except OSError as exc:

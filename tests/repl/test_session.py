@@ -250,3 +250,29 @@ def test_bad_teach_requests(session: Session, tmp_path: Path) -> None:
         session.teach_save(tmp_path / "x.txt")
     with pytest.raises(SessionError, match="no taught point 'q'"):
         session.forget("q")
+
+
+def test_save_writes_only_a_file_of_the_sessions_dialect(session: Session, tmp_path: Path) -> None:
+    from robolang.session.session import SessionError
+
+    session.submit("FRAME a; a ← barm;")
+    with pytest.raises(SessionError, match=r"the session is AL: save it to a \.al file"):
+        session.save(tmp_path / "notes.txt")
+    with pytest.raises(SessionError, match="a recording is a .rrd file"):
+        session.record(tmp_path / "run.al")
+    session.save(tmp_path / "s.al")
+    session.save(tmp_path / "s.al")  # the REPL's own file may be written again
+    assert (tmp_path / "s.al").read_text(encoding="utf-8").startswith("{ robolang REPL session")
+
+
+def test_save_does_not_overwrite_a_file_the_repl_did_not_write(session: Session, tmp_path: Path) -> None:
+    from robolang.session.session import SessionError
+
+    mine = tmp_path / "program.al"
+    mine.write_text("{ my program }\nMOVE barm TO bpark;\n", encoding="utf-8")
+    with pytest.raises(SessionError, match="exists and was not written by the REPL"):
+        session.save(mine)
+    session.submit("HERE p1;")
+    with pytest.raises(SessionError, match="exists and was not written by the REPL"):
+        session.teach_save(mine)
+    assert mine.read_text(encoding="utf-8") == "{ my program }\nMOVE barm TO bpark;\n"
