@@ -27,6 +27,9 @@ STEP_LENGTH = 0.005
 STEP_ANGLE = math.radians(2.0)
 #: Between two samples no joint may move more than this (else the path crosses a singularity).
 MAX_JOINT_STEP = math.radians(15.0)
+#: A longer straight line (metres) is refused at once: no arm reaches that far, and sampling it
+#: would take forever (a fuzzed DEPARTURE of 1e308 inches).
+MAX_LENGTH = 1000.0
 
 
 class PathError(ValueError):
@@ -69,6 +72,10 @@ def straight_line(robot: Robot, q_start: FloatArray, end: FloatArray) -> Cartesi
     where along the path it is.
     """
     start = robot.fk(q_start)
+    if not np.isfinite(end).all():
+        raise PathError("the straight line ends at an infinite or undefined (nan) pose", 0.0)
+    if float(np.max(np.abs(end[:3, 3] - start[:3, 3]))) > MAX_LENGTH:
+        raise PathError(f"the straight line ends more than {MAX_LENGTH:g} m away, far out of reach", 1.0)
     k = sample_count(start, end)
     config = robot.config_of(q_start)
     q_prev = np.asarray(q_start, dtype=np.float64)

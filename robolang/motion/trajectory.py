@@ -30,6 +30,8 @@ from robolang.spatial.types import FloatArray
 DURATION_TOLERANCE = 1e-6
 #: Rounds of refining the pass-through velocities (see :func:`plan`).
 REFINE_ROUNDS = 12
+#: The longest motion (seconds) ruckig plans: longer ones fail there ("ErrorTrajectoryDuration").
+MAX_DURATION = 7600.0
 
 
 class TrajectoryError(ValueError):
@@ -57,6 +59,34 @@ class Limits:
     def dof(self) -> int:
         """Number of joints."""
         return len(self.velocity)
+
+
+def _calculate(inp: ruckig.InputParameter, traj: ruckig.Trajectory, dof: int, what: str) -> Any:
+    """Run ruckig on ``inp``; a rejected or unplannable request is a :class:`TrajectoryError`.
+
+    Non-finite inputs are refused first. Ruckig raises ``RuckigError`` on inputs it cannot
+    take (limits so small that no time can be computed) and, through its Python binding, a
+    ``ValueError`` for results the binding does not name (-101: longer than ~7600 s).
+    """
+    values = [*inp.current_position, *inp.current_velocity, *inp.current_acceleration,
+              *inp.max_velocity, *inp.max_acceleration, *inp.max_jerk]
+    if inp.control_interface == ruckig.ControlInterface.Position:
+        values += [*inp.target_position, *inp.target_velocity]
+    if not all(math.isfinite(x) for x in values):
+        raise TrajectoryError(f"the {what} has an infinite or undefined (nan) position, speed or limit")
+    if inp.minimum_duration is not None and not 0 <= inp.minimum_duration <= MAX_DURATION:
+        raise TrajectoryError(
+            f"the {what} would take {inp.minimum_duration:.6g} s; a motion lasts at most {MAX_DURATION:g} s")
+    try:
+        return ruckig.Ruckig(dof).calculate(inp, traj)
+    except ValueError:  # a result code the binding does not know: ErrorTrajectoryDuration
+        raise TrajectoryError(
+            f"the {what} would take longer than the longest motion the trajectory generator plans "
+            f"({MAX_DURATION:g} s): are the speed limits (SPEED) very small?") from None
+    except (RuntimeError, ruckig.RuckigError):
+        raise TrajectoryError(
+            f"the trajectory generator cannot plan the {what} within these limits "
+            "(are the speed limits (SPEED) very small?)") from None
 
 
 def limits_of(robot: Any, scale: float = 1.0) -> Limits:
@@ -123,10 +153,7 @@ class PathProfile:
         if minimum_duration is not None and minimum_duration > 0:
             inp.minimum_duration = float(minimum_duration)
         self._profile = ruckig.Trajectory(1)
-        try:
-            result = ruckig.Ruckig(1).calculate(inp, self._profile)
-        except RuntimeError as exc:
-            raise TrajectoryError(f"the trajectory generator rejected the path: {exc}") from None
+        result = _calculate(inp, self._profile, 1, "straight line")
         if result not in (ruckig.Result.Working, ruckig.Result.Finished):
             raise TrajectoryError(f"the trajectory generator failed on the path ({result.name})")
         self.duration = float(self._profile.duration)
@@ -146,6 +173,8 @@ def plan_path(
 ) -> Trajectory:
     """A trajectory along densely sampled joint positions, rest to rest (see :class:`PathProfile`)."""
     pts = np.asarray(samples, dtype=np.float64)
+    _check_duration(duration)
+    _check_points(pts)
     if len(pts) < 2 or float(np.max(np.abs(np.diff(pts, axis=0)))) < 1e-12:
         still = stationary(pts[0])
         if duration is not None and duration > 0 and relation != "at_most":
@@ -248,10 +277,7 @@ def _segment(
     if minimum_duration is not None and minimum_duration > 0:
         inp.minimum_duration = float(minimum_duration)
     traj = ruckig.Trajectory(n)
-    try:
-        result = ruckig.Ruckig(n).calculate(inp, traj)
-    except RuntimeError as exc:  # ruckig raises RuckigError (a RuntimeError) on bad input
-        raise TrajectoryError(f"the trajectory generator rejected the motion: {exc}") from None
+    result = _calculate(inp, traj, n, "motion")
     if result == ruckig.Result.ErrorPositionalLimits:
         raise TrajectoryError("the motion through these points would overshoot a joint's range")
     if result not in (ruckig.Result.Working, ruckig.Result.Finished):
@@ -324,6 +350,10 @@ def plan(
     pts = np.asarray(waypoints, dtype=np.float64)
     if pts.ndim != 2 or pts.shape[1] != limits.dof or len(pts) < 1:
         raise ValueError(f"waypoints must have shape (K, {limits.dof})")
+    _check_duration(duration)
+    _check_points(pts)
+    for d in segment_durations or ():
+        _check_duration(d)
     if segment_durations is not None and len(segment_durations) != len(pts) - 1:
         raise ValueError("one segment duration (or None) per segment")
     fixed = list(segment_durations) if segment_durations is not None else [None] * (len(pts) - 1)
@@ -382,6 +412,17 @@ def plan(
             )
         return fastest
     return _stretch(pts, vias, limits, fixed, fastest, duration)
+
+
+def _check_points(pts: FloatArray) -> None:
+    if not np.isfinite(pts).all():
+        raise TrajectoryError("a waypoint has an infinite or undefined (nan) joint value")
+
+
+def _check_duration(duration: float | None) -> None:
+    if duration is not None and not (math.isfinite(duration) and abs(duration) <= MAX_DURATION):
+        raise TrajectoryError(
+            f"a duration of {duration:g} s is not possible: a motion lasts at most {MAX_DURATION:g} s")
 
 
 def _check_fixed(traj: Trajectory, fixed: Sequence[float | None]) -> None:
@@ -480,7 +521,7 @@ def brake(q: FloatArray, qd: FloatArray, qdd: FloatArray, limits: Limits) -> Tra
     inp.max_acceleration = [float(x) for x in limits.acceleration]
     inp.max_jerk = [float(x) for x in limits.jerk]
     traj = ruckig.Trajectory(n)
-    result = ruckig.Ruckig(n).calculate(inp, traj)
+    result = _calculate(inp, traj, n, "braking")
     if result not in (ruckig.Result.Working, ruckig.Result.Finished):
         raise TrajectoryError(f"the arm cannot brake ({result.name})")
     end, _, _ = traj.at_time(traj.duration)

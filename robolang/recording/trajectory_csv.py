@@ -4,11 +4,15 @@ The seed's guided programming in its playback half: what an arm did (or what an 
 taught) is a time-stamped joint log, and replaying it moves the arm along the same path. The
 file has one row per sample: ``t_s`` then, for every arm, its joints in SI (``barm.q1_rad``,
 ``barm.q2_rad`` … or ``…_m`` for prismatic joints) and its opening (``barm.gripper_m``).
+
+Reading checks every value: all finite numbers, times strictly increasing and within
+0…:data:`MAX_TIME` seconds; a wrong row is a :class:`TrajectoryError` naming the file's line.
 """
 
 from __future__ import annotations
 
 import csv
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -18,6 +22,9 @@ import numpy as np
 from robolang.recording.protocol import ArmSample, Event
 from robolang.spatial.types import FloatArray
 from robolang.workcell.cell import Cell
+
+#: The latest time a trajectory file may have (s): a day; a replay ticks through all of it.
+MAX_TIME = 86_400.0
 
 
 class TrajectoryError(ValueError):
@@ -49,7 +56,10 @@ class CsvRecorder:
         for arm in self.cell.arms:
             s = arms[arm]
             row += [float(v) for v in s.commanded] + [float(s.gripper)]
-        self.rows.append(row)
+        if self.rows and self.rows[-1][0] >= t:  # the run's final sample, at the last tick's time
+            self.rows[-1] = row
+        else:
+            self.rows.append(row)
 
     def event(self, event: Event) -> None:
         """Only joints."""
@@ -90,16 +100,29 @@ def read_trajectory(path: Path, cell: Cell) -> JointLog:
         raise TrajectoryError(f"{path}:1: the columns are not those of the cell '{cell.name}' "
                               f"(expected {', '.join(want)})")
     values = []
+    previous = -math.inf
     for k, row in enumerate(rows[1:], start=2):
         try:
-            values.append([float(v) for v in row])
+            numbers = [float(v) for v in row]
         except ValueError:
             raise TrajectoryError(f"{path}:{k}: not a number in {row}") from None
         if len(row) != len(want):
             raise TrajectoryError(f"{path}:{k}: {len(row)} values, the header has {len(want)}")
+        for name, v in zip(want, numbers, strict=True):
+            if not math.isfinite(v):
+                raise TrajectoryError(f"{path}:{k}: {name} is {v}, not a finite number")
+        t = numbers[0]
+        if not 0.0 <= t <= MAX_TIME:
+            raise TrajectoryError(f"{path}:{k}: t_s = {t:g} is outside 0 … {MAX_TIME:g} s")
+        if t <= previous:
+            raise TrajectoryError(
+                f"{path}:{k}: t_s = {t:g} does not come after the previous row's {previous:g} "
+                "(the times must increase)")
+        previous = t
+        values.append(numbers)
+    if not values:
+        raise TrajectoryError(f"{path}: has no samples (only the header)")
     data = np.array(values, dtype=float).reshape(-1, len(want))
-    if len(data) == 0 or np.any(np.diff(data[:, 0]) < 0):
-        raise TrajectoryError(f"{path}: needs rows in time order")
     joints, grippers = {}, {}
     col = 1
     for arm, spec in cell.arms.items():

@@ -27,6 +27,7 @@ RUNTIME_CODES: dict[str, str] = {
     "E714": "an affixment error (moving or assigning a frame that is not free to move)",
     "E715": "an AML monitor or motion argument of the wrong kind",
     "E716": "an arm link collides with the cell (other than the hand's intended contacts)",
+    "E717": "a statement nests expressions more deeply than the executor can follow",
 }
 
 

@@ -40,6 +40,42 @@ class EvaluationError(ValueError):
     """A value that the operation cannot take (a zero rotation axis, an index out of range …)."""
 
 
+#: The largest AML aggregate: elements counted through nested aggregates (each nested
+#: aggregate is one element of its parent and has its own). ``A = <A, A>`` in a loop doubles
+#: one; without a bound, one statement would take exponential time and memory.
+MAX_AGGREGATE_ELEMENTS = 1_000_000
+#: How deeply aggregates may nest (``A = <A>`` in a loop).
+MAX_AGGREGATE_DEPTH = 100
+#: The longest string a program can make (AML's ``S + S``).
+MAX_STRING_LENGTH = 1_000_000
+
+
+def aggregate(items: tuple[Value, ...]) -> tuple[Value, ...]:
+    """``items`` as an aggregate; EvaluationError if it is larger or deeper than the bounds."""
+    count = len(items)
+    nested = [(x, 2) for x in items if type(x) is tuple]
+    while nested:
+        value, depth = nested.pop()
+        count += len(value)
+        if count > MAX_AGGREGATE_ELEMENTS:
+            raise EvaluationError(
+                f"the aggregate would have more than {MAX_AGGREGATE_ELEMENTS:,} elements "
+                "(counting those of the aggregates in it)")
+        if depth > MAX_AGGREGATE_DEPTH:
+            raise EvaluationError(f"aggregates nest at most {MAX_AGGREGATE_DEPTH} deep")
+        nested.extend((x, depth + 1) for x in value if type(x) is tuple)
+    if count > MAX_AGGREGATE_ELEMENTS:
+        raise EvaluationError(f"the aggregate would have more than {MAX_AGGREGATE_ELEMENTS:,} elements")
+    return items
+
+
+def _plus(a: Value, b: Value) -> Value:
+    result = a + b
+    if type(result) is str and len(result) > MAX_STRING_LENGTH:
+        raise EvaluationError(f"the string would be longer than {MAX_STRING_LENGTH:,} characters")
+    return result
+
+
 def _aggregate_op(op: Callable[[Value, Value], Value]) -> Callable[[Value, Value], Value]:
     """AML arithmetic: element-wise on aggregates of equal size, a number broadcast over one."""
 
@@ -135,6 +171,8 @@ def _truth(flag: bool) -> float:
 
 def _item(value: Value, *indices: Value) -> Value:
     for i in indices:
+        if not isinstance(i, int | float) or not math.isfinite(i):
+            raise EvaluationError(f"an index must be a finite number, not {i}")
         k = int(i)
         if not isinstance(value, tuple) or not 1 <= k <= len(value):
             raise EvaluationError(f"index {k} outside the aggregate")
@@ -162,12 +200,12 @@ FUNCTIONS: Mapping[str, Callable[..., Value]] = {
     "not": lambda a: _truth(not a),
     "min": min,
     "max": max,
-    "add": lambda a, b: a + b,
+    "add": _plus,
     "sub": lambda a, b: a - b,
     "neg": lambda a: -a,
     "mul_sv": lambda s, v: s * v,
     "mul_vs": lambda v, s: v * s,
-    "div_vs": lambda v, s: v / s,
+    "div_vs": _divide,
     "add_v": lambda a, b: a + b,
     "sub_v": lambda a, b: a - b,
     "neg_v": lambda a: -a,
@@ -211,7 +249,7 @@ FUNCTIONS: Mapping[str, Callable[..., Value]] = {
     "aml.vector": _aml_vector,
     "aml.dot": _aml_dot,
     "aml.item": _item,
-    "aml.add": _aggregate_op(lambda a, b: a + b),
+    "aml.add": _aggregate_op(_plus),
     "aml.sub": _aggregate_op(lambda a, b: a - b),
     "aml.mul": _aggregate_op(lambda a, b: a * b),
     "aml.div": _aggregate_op(_divide),
@@ -248,7 +286,7 @@ def evaluate(expr: ir.Expr, env: Mapping[int, Value] | None = None) -> Value:
             raise EvaluationError(f"'{expr.name}' has no value yet")
         return env[expr.uid]
     if isinstance(expr, ir.Aggregate):
-        return tuple(evaluate(i, env) for i in expr.items)
+        return aggregate(tuple(evaluate(i, env) for i in expr.items))
     if isinstance(expr, ir.Conditional):
         return evaluate(expr.then if evaluate(expr.condition, env) else expr.else_, env)
     if isinstance(expr, ir.Apply):

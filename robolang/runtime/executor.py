@@ -20,6 +20,7 @@ Execution model (docs/pages/execution.md):
 from __future__ import annotations
 
 import math
+import sys
 import time
 from collections.abc import Callable, Generator, Sequence
 from dataclasses import dataclass, field
@@ -29,6 +30,7 @@ import numpy as np
 
 from robolang.backends.protocol import Backend
 from robolang.diagnostics import Diagnostic
+from robolang.frontend import RECURSION_LIMIT
 from robolang.ir import nodes as ir, types as t
 from robolang.kinematics.ik.types import ArmConfig, IKStatus
 from robolang.kinematics.robot import Robot
@@ -37,7 +39,7 @@ from robolang.motion.cartesian import PathError, straight_line
 from robolang.motion.trajectory import Limits, Trajectory, TrajectoryError
 from robolang.recording.protocol import SAMPLE_RATE, ArmSample, Recorder
 from robolang.runtime.errors import ProgramAborted, RuntimeFailure
-from robolang.runtime.evaluate import FUNCTIONS, GLOBALS, EvaluationError, replaced
+from robolang.runtime.evaluate import FUNCTIONS, GLOBALS, EvaluationError, aggregate, replaced
 from robolang.runtime.frames import FrameTree, Link
 from robolang.runtime.values import (
     ArrayValue,
@@ -57,6 +59,7 @@ from robolang.workcell.cell import ArmSpec, Cell
 
 Value = Any
 _MISSING = object()
+_GENERATOR = type(x for x in ())  # type: ignore[var-annotated]
 #: A direction-only APPROACH / DEPARTURE moves this far (AL's documented default).
 DEPROACH_DISTANCE = 3 * INCH
 #: Force control: admittance (m/s per N) and speed cap; angular (rad/s per N·m) and cap.
@@ -161,12 +164,23 @@ class _Join:
 
 
 _Wait = _Until | _MotionDone | _EventWait | _HandDone | _Join
-_Gen = Generator[_Wait, None, Any]
+#: A piece of running code. It yields a wait, or a generator to run on its task's stack (a
+#: nested block or a procedure's body), whose return value it is sent back (see _Task.resume).
+_Gen = Generator["_Wait | _Gen", Any, Any]
 
 
 class _Return(Exception):
     def __init__(self, value: Value) -> None:
         self.value = value
+
+
+class _TooLong(Exception):
+    """SPEED_FACTOR × the fastest motion is longer than a motion can be (seconds)."""
+
+    def __init__(self, seconds: float) -> None:
+        self.seconds = seconds
+
+
 
 
 class _Env:
@@ -193,10 +207,60 @@ class _Env:
 
 @dataclass(slots=True)
 class _Task:
+    """A task: its generators (the outermost first) and what it waits for.
+
+    Nested blocks and procedure bodies do not run inside their parent's generator (with
+    ``yield from``), which would make Python's stack grow with the program's nesting and
+    recursion (a chain of generators that every resumption walks): the parent yields the
+    child generator instead, and :meth:`resume` runs it on this stack, a trampoline. The
+    Python stack then holds one block's statement and expression at a time, so AL and AML
+    recursion reaches the executor's own limit (E708) and deeply nested statements run.
+    """
+
     gen: _Gen
     name: str
     wait: _Wait | None = None
     done: bool = False
+    stack: list[_Gen] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self.stack.append(self.gen)
+
+    def resume(self) -> _Wait:
+        """Run until the task waits; raises StopIteration when it ends, or what it raised."""
+        stack = self.stack
+        value: Any = None
+        error: BaseException | None = None
+        while True:
+            gen = stack[-1]
+            try:
+                if error is None:
+                    out = gen.send(value)
+                else:
+                    thrown, error = error, None
+                    out = gen.throw(thrown)
+            except StopIteration as stop:
+                stack.pop()
+                if not stack:
+                    raise
+                value = stop.value
+                continue
+            except BaseException as exc:  # the parent sees it where it yielded the child
+                stack.pop()
+                if not stack:
+                    raise
+                value, error = None, exc
+                continue
+            if type(out) is _GENERATOR:
+                stack.append(out)
+                value = None
+                continue
+            return out  # type: ignore[return-value]
+
+    def close(self) -> None:
+        """End the task where it is (its ``finally`` clauses run, innermost first)."""
+        while self.stack:
+            self.stack.pop().close()
 
 
 @dataclass(slots=True)
@@ -355,12 +419,25 @@ class Executor:
 
     def _drive(self, main: _Task) -> tuple[str, str, int, list[Diagnostic]]:
         """Run the tasks until ``main`` ends; an ABORT or a run-time error stops the arms and is returned."""
+        limit = sys.getrecursionlimit()
+        # the tasks' trampoline keeps nesting and recursion off Python's stack, but one
+        # expression is evaluated recursively: follow as deep as the front end did
+        sys.setrecursionlimit(max(limit, RECURSION_LIMIT))
         try:
-            while True:
-                self._run_ready()
-                if main.done:
-                    return "ok", "", 0, []
-                self._advance()
+            try:
+                # an overflow gives inf and 0/0 nan, as in Python; where they matter (motion,
+                # the clock, an index) they are errors with the statement's position
+                with np.errstate(all="ignore"):
+                    while True:
+                        self._run_ready()
+                        if main.done:
+                            return "ok", "", 0, []
+                        self._advance()
+            except RecursionError:
+                raise RuntimeFailure(
+                    "E717", "this statement nests expressions more deeply than the executor can follow",
+                    self._last_span, hint="compute the expression in steps, with variables",
+                ) from None
         except ProgramAborted as exc:
             self._event(exc.span, "abort", exc.message)
             self._brake_all()
@@ -369,6 +446,8 @@ class Executor:
             self._event(exc.span, "error", f"error[{exc.code}]: {exc.message}")
             self._brake_all()
             return "error", exc.message, 3, [exc.diagnostic()]
+        finally:
+            sys.setrecursionlimit(limit)
 
     def _brake_all(self) -> None:
         """After an abort or error, arms in motion stop where they are (kinematic: at once)."""
@@ -423,7 +502,7 @@ class Executor:
             diagnostics = []
         finally:
             for task in self.tasks:
-                task.gen.close()
+                task.close()
             self.tasks.clear()
         return StepResult(status, message, code, tuple(diagnostics), tuple(self.events[first_event:]))
 
@@ -516,7 +595,7 @@ class Executor:
                 if task.done or (task.wait is not None and not self._satisfied(task.wait)):
                     continue
                 try:
-                    task.wait = next(task.gen)
+                    task.wait = task.resume()
                 except StopIteration:
                     task.done = True
                     task.wait = None
@@ -554,7 +633,7 @@ class Executor:
         steps = 1
         if (self.backend.exact and not self.hands_moving and not self._watching() and self.recorder is None
                 and self.options.pace <= 0):
-            goal = min([m.end for m in self.motions] + timers)
+            goal = min([m.end for m in self.motions] + timers + [self._time_limit + self.dt])
             steps = max(1, math.ceil((goal - self.t) / self.dt - 1e-6))
         limit = self._time_limit
         if self.t + steps * self.dt > limit:  # do not jump far past the runaway limit
@@ -689,7 +768,7 @@ class Executor:
             for lo_e, hi_e in s.bounds:
                 lo = yield from self._evg(lo_e, env)
                 hi = yield from self._evg(hi_e, env)
-                bounds.append((int(lo), int(hi)))
+                bounds.append((_index(lo, lo_e.span), _index(hi, hi_e.span)))
             elem = s.var.type.element if isinstance(s.var.type, t.ArrayType) else s.var.type
             store[s.var.uid] = ArrayValue(s.var.name, tuple(bounds), initial_value(elem))
         else:
@@ -703,20 +782,20 @@ class Executor:
         self._assign(slot, copy_value(value), s.span)
 
     def _s_block(self, s: ir.Block, env: _Env) -> _Gen:
-        yield from self._block(s.body, env)
+        yield self._block(s.body, env)
 
     def _s_if(self, s: ir.If, env: _Env) -> _Gen:
         cond = yield from self._evg(s.condition, env)
-        yield from self._block(s.then if cond else s.else_, env)
+        yield self._block(s.then if cond else s.else_, env)
 
     def _s_while(self, s: ir.While, env: _Env) -> _Gen:
         while (yield from self._evg(s.condition, env)):
-            yield from self._block(s.body, env)
+            yield self._block(s.body, env)
             self._count(s.span)
 
     def _s_do_until(self, s: ir.DoUntil, env: _Env) -> _Gen:
         while True:
-            yield from self._block(s.body, env)
+            yield self._block(s.body, env)
             self._count(s.span)
             if (yield from self._evg(s.condition, env)):
                 break
@@ -732,25 +811,25 @@ class Executor:
             )
 
     def _s_for(self, s: ir.For, env: _Env) -> _Gen:
-        start = yield from self._evg(s.start, env)
-        step = yield from self._evg(s.step, env)
-        until = yield from self._evg(s.until, env)
+        start = _finite((yield from self._evg(s.start, env)), s.start.span, "a FOR loop's start")
+        step = _finite((yield from self._evg(s.step, env)), s.step.span, "a FOR loop's STEP")
+        until = _finite((yield from self._evg(s.until, env)), s.until.span, "a FOR loop's UNTIL")
         if step == 0:
             raise RuntimeFailure("E705", "a FOR loop with STEP 0 never ends", s.step.span)
         slot = yield from self._slot(s.var, env)
         v = start
         while (v <= until + 1e-12) if step > 0 else (v >= until - 1e-12):
             self._assign(slot, v, s.span)
-            yield from self._block(s.body, env)
+            yield self._block(s.body, env)
             self._count(s.span)
             v = self._read_slot(slot, s.span) + step
 
     def _s_case(self, s: ir.Case, env: _Env) -> _Gen:
         sel = yield from self._evg(s.selector, env)
-        k = int(sel)
+        k = _index(sel, s.selector.span, "a CASE selector")
         for arm in s.arms:
             if k in arm.labels:
-                yield from self._block(arm.body, env)
+                yield self._block(arm.body, env)
                 return
         labels = sorted(x for a in s.arms for x in a.labels)
         raise RuntimeFailure("E707", f"no CASE arm for {sel:g} (the arms are {labels})", s.selector.span)
@@ -910,13 +989,14 @@ class Executor:
         yield _EventWait(slot, slot.label)
 
     def _s_pause(self, s: ir.Pause, env: _Env) -> _Gen:
-        d = yield from self._evg(s.duration, env)
+        d = _finite((yield from self._evg(s.duration, env)), s.duration.span, "a PAUSE's time")
         if d < 0:
             raise RuntimeFailure("E705", f"PAUSE for a negative time ({d:g} s)", s.duration.span)
+        self._within_time(d, s.duration.span, "PAUSE")
         if d > 0:
-            yield _Until(self.t + float(d))
+            yield _Until(self.t + d)
 
-    def _text(self, items: Sequence[ir.Expr], env: _Env) -> Generator[_Wait, None, str]:
+    def _text(self, items: Sequence[ir.Expr], env: _Env) -> Generator[_Wait | _Gen, Any, str]:
         parts = []
         for item in items:
             v = yield from self._evg(item, env)
@@ -987,7 +1067,7 @@ class Executor:
             else:
                 v = yield from self._evg(arg, env)
                 store[param.var.uid] = copy_value(v)
-        return (yield from self._enter(proc, store, env, span))
+        return (yield self._enter(proc, store, env, span))
 
     def _check_depth(self, proc: ir.Procedure, env: _Env, span: Span) -> None:
         if env.depth >= self.options.max_depth:
@@ -1003,7 +1083,7 @@ class Executor:
         callee = _Env({**env.stores, proc.uid: store}, env.depth + 1)
         callee.arm = env.arm
         try:
-            yield from self._block(proc.body, callee)
+            yield self._block(proc.body, callee)
         except _Return as r:
             return r.value
         if proc.result is not None and self.program.dialect == "al":
@@ -1015,7 +1095,7 @@ class Executor:
         store = env.stores.get(var.owner)
         return store if store is not None else self.globals
 
-    def _slot(self, target: ir.Expr, env: _Env) -> Generator[_Wait, None, Slot]:
+    def _slot(self, target: ir.Expr, env: _Env) -> Generator[_Wait | _Gen, Any, Slot]:
         if isinstance(target, ir.Var):
             store = self._store(target, env)
             v = store.get(target.uid)
@@ -1027,7 +1107,7 @@ class Executor:
             idx = []
             for i in target.indices:
                 k = yield from self._evg(i, env)
-                idx.append(int(k))
+                idx.append(_index(k, i.span))
             return Slot(base.store, base.uid, base.name, tuple(idx), base.store_id)
         raise RuntimeFailure("E714", "this is not a variable", target.span)
 
@@ -1172,7 +1252,7 @@ class Executor:
             for i in e.items:
                 v = yield from self._evg(i, env)
                 items.append(v)
-            return tuple(items)
+            return self._aggregate(tuple(items), e)
         if isinstance(e, ir.Element):
             slot = yield from self._slot(e, env)
             return self._read_slot(slot, e.span)
@@ -1197,7 +1277,7 @@ class Executor:
             )
         self._check_depth(proc, env, span)
         store = {p.var.uid: copy_value(v) for p, v in zip(proc.params, values, strict=True)}
-        return (yield from self._enter(proc, store, env, span))
+        return (yield self._enter(proc, store, env, span))
 
     def _ev(self, e: ir.Expr, env: _Env) -> Value:
         tp = type(e)
@@ -1225,7 +1305,7 @@ class Executor:
                 if isinstance(base, Ref)
                 else Slot(store, el.array.uid, el.array.name, (), id(store))
             )
-            idx = tuple(int(self._ev(i, env)) for i in el.indices)
+            idx = tuple(_index(self._ev(i, env), i.span) for i in el.indices)
             return self._read_slot(Slot(slot.store, slot.uid, slot.name, idx, slot.store_id), el.span)
         if tp is ir.Global:
             g: ir.Global = e  # type: ignore[assignment]
@@ -1243,13 +1323,20 @@ class Executor:
             return env.here.copy()
         if tp is ir.Aggregate:
             ag: ir.Aggregate = e  # type: ignore[assignment]
-            return tuple(self._ev(i, env) for i in ag.items)
+            return self._aggregate(tuple([self._ev(i, env) for i in ag.items]), ag)
         if tp is ir.Conditional:
             c: ir.Conditional = e  # type: ignore[assignment]
             return self._ev(c.then if self._ev(c.condition, env) else c.else_, env)
         raise RuntimeFailure(
             "E705", "a procedure call cannot be evaluated here (in a monitor condition)", e.span
         )
+
+    @staticmethod
+    def _aggregate(items: tuple[Value, ...], e: ir.Aggregate) -> tuple[Value, ...]:
+        try:
+            return aggregate(items)
+        except EvaluationError as exc:
+            raise RuntimeFailure("E705", str(exc), e.span) from None
 
     def _global(self, g: ir.Global) -> Value:
         make = GLOBALS.get(g.name)
@@ -1313,7 +1400,9 @@ class Executor:
         raise RuntimeFailure("E705", f"the operation {fn} is not available here", e.span)
 
     # ------------------------------------------------------------------ monitors
-    def _guards(self, exprs: Sequence[ir.Expr], env: _Env) -> Generator[_Wait, None, list[MonitorValue]]:
+    def _guards(
+        self, exprs: Sequence[ir.Expr], env: _Env
+    ) -> Generator[_Wait | _Gen, Any, list[MonitorValue]]:
         out = []
         for g in exprs:
             m = yield from self._evg(g, env)
@@ -1383,7 +1472,10 @@ class Executor:
             else (m.force.q, np.zeros_like(m.force.q), np.zeros_like(m.force.q))
         )
         limits = m.limits or self._limits(self.arms[m.arm].spec.robot, 1.0)
-        m.traj = traj_mod.brake(q, qd, qdd, limits)
+        try:
+            m.traj = traj_mod.brake(q, qd, qdd, limits)
+        except TrajectoryError:
+            m.traj = traj_mod.stationary(q)  # cannot happen within finite limits: stop at once
         m.t0 = self.t
         m.force = None
         m.guards = []
@@ -1439,7 +1531,7 @@ class Executor:
 
     def _subject(
         self, subject: ir.Expr, env: _Env, span: Span
-    ) -> Generator[_Wait, None, tuple[str, FloatArray, str]]:
+    ) -> Generator[_Wait | _Gen, Any, tuple[str, FloatArray, str]]:
         if isinstance(subject, ir.Device):
             state = self._arm(subject.name, subject.span)
             return state.spec.name, np.eye(4), subject.name
@@ -1457,7 +1549,7 @@ class Executor:
             total = total @ link.relation
         return root, total, slot.label
 
-    def _plan_move(self, mv: ir.Move, env: _Env, span: Span) -> Generator[_Wait, None, _Motion | None]:
+    def _plan_move(self, mv: ir.Move, env: _Env, span: Span) -> Generator[_Wait | _Gen, Any, _Motion | None]:
         arm_name, rel, _ = yield from self._subject(mv.subject, env, span)
         state = self.arms[arm_name]
         if state.motion is not None and not state.motion.done:
@@ -1486,10 +1578,10 @@ class Executor:
             k = float((yield from self._evg(mv.speed_factor, menv)))
         else:
             k = float(self._speed_factor())
-        if k <= 0:
+        if not k > 0 or not math.isfinite(k):
             raise RuntimeFailure(
                 "E703",
-                f"SPEED_FACTOR must be positive, not {k:g}",
+                f"SPEED_FACTOR must be a positive number, not {k:g}",
                 mv.speed_factor.span if mv.speed_factor is not None else span,
             )
         # force-controlled motion is Cartesian by nature: its nominal path is a straight line
@@ -1497,7 +1589,7 @@ class Executor:
         if isinstance(mv.target, ir.JointTarget):
             goal = q0.copy()
             for j, e in zip(mv.target.joints, mv.target.values, strict=True):
-                v = float((yield from self._evg(e, menv)))
+                v = _finite((yield from self._evg(e, menv)), e.span, "a joint target")
                 if not 1 <= j <= robot.dof:
                     raise RuntimeFailure("E701", f"{robot.name} has joints 1 to {robot.dof}, not {j}", e.span)
                 goal[j - 1] = goal[j - 1] + v if mv.target.relative else v
@@ -1514,7 +1606,7 @@ class Executor:
             pieces[-1].add(goal, None)
         else:
             dest = yield from self._evg(mv.target.pose, menv)
-            dest = np.asarray(dest, dtype=float)
+            dest = _finite_pose(dest, mv.target.span if mv.target.span != NO_SPAN else span, "the target")
             parked = (
                 isinstance(mv.target.pose, ir.Global)
                 and mv.target.pose.name in ("bpark", "ypark")
@@ -1526,11 +1618,12 @@ class Executor:
                 if dep is not None:
                     points.append((dep @ inv_rel, True, mv.departure.span, None, None))
             for via in mv.via:
-                pose = yield from self._evg(via.pose, menv)
+                pose = _finite_pose((yield from self._evg(via.pose, menv)), via.span, "a via point")
                 d = None
                 if via.duration is not None:
-                    d = float((yield from self._evg(via.duration, menv))) * k
-                points.append((np.asarray(pose, float) @ inv_rel, straight_all, via.span, d, via.velocity))
+                    d = self._duration((yield from self._evg(via.duration, menv)), k, via.duration.span,
+                                       "WHERE DURATION", exact=True)
+                points.append((pose @ inv_rel, straight_all, via.span, d, via.velocity))
             final_straight = straight_all
             if mv.approach is not None and not mv.directly:
                 app = yield from self._deproach(mv.approach, dest, menv)
@@ -1562,20 +1655,27 @@ class Executor:
                     piece = _joint_piece(pieces)
                     piece.add(q_prev, d, where)
                     if vel is not None and not last:
-                        v = yield from self._evg(vel, menv)
+                        tool_v = _finite_array((yield from self._evg(vel, menv)), vel.span, "WHERE VELOCITY")
                         piece.velocities[len(piece.points) - 1] = self._joint_velocity(
-                            robot, pose, q_prev, np.asarray(v, float), where
+                            robot, pose, q_prev, tool_v, where
                         )
         duration = None
         relation = "exactly"
         if mv.duration is not None:
-            duration = float((yield from self._evg(mv.duration.value, menv))) * k
             relation = mv.duration.relation
+            duration = self._duration((yield from self._evg(mv.duration.value, menv)), k,
+                                      mv.duration.span, "DURATION", exact=relation != "at_most")
         elif abs(k - 1.0) > 1e-12:
             duration = -k  # marks "k × the fastest" for _plan_pieces
         try:
             traj = _plan_pieces([pc for pc in pieces if len(pc.points) > 1] or pieces[:1], limits,
                                 duration, relation)
+        except _TooLong as exc:
+            where = mv.speed_factor.span if mv.speed_factor is not None else span
+            self._within_time(exc.seconds, where, "the MOVE")
+            raise RuntimeFailure(
+                "E703", f"the MOVE would take {exc.seconds:.6g} s; a motion lasts at most "
+                f"{traj_mod.MAX_DURATION:g} s", where) from None
         except TrajectoryError as exc:
             fixed = getattr(exc, "via_span", None)
             if fixed is not None:
@@ -1589,6 +1689,7 @@ class Executor:
                 raise RuntimeFailure("E703", msg, mv.speed_factor.span if mv.speed_factor else span) from None
             where = mv.duration.span if mv.duration is not None else span
             raise RuntimeFailure("E703", str(exc), where) from None
+        self._within_time(traj.duration, span, "the MOVE")
         motion = _Motion(arm_name, traj, self.t, span, [], [], limits=limits)
         menv.motion = motion
         if mv.forces or mv.stiffness:
@@ -1602,6 +1703,38 @@ class Executor:
             self._finish(motion)
         return motion
 
+    def _within_time(self, seconds: float, span: Span, what: str) -> None:
+        """E711 at once if a wait of ``seconds`` is longer than the whole --max-sim-time.
+
+        A shorter wait that ends past the limit runs until the clock passes it (E711 then,
+        as for an endless loop): a monitor or another task may still end the program first.
+        """
+        if seconds > self.options.max_sim_time:
+            raise RuntimeFailure(
+                "E711",
+                f"{what} would take {seconds:.6g} s, longer than the limit of "
+                f"{self.options.max_sim_time:g} s of simulated time",
+                span, hint="raise the limit with --max-sim-time",
+            )
+
+    def _duration(self, value: Value, k: float, span: Span, what: str, exact: bool) -> float:
+        """A MOVE's requested duration × SPEED_FACTOR, checked.
+
+        It must be finite and positive and, when the motion takes at least this long
+        (``exact``), within the remaining simulated time and the planner's longest motion.
+        """
+        d = _finite(value, span, what)
+        if not d > 0:
+            raise RuntimeFailure("E705", f"{what} must be positive, not {d:g} s", span)
+        d *= k
+        if exact:
+            self._within_time(d, span, "the MOVE")
+            if d > traj_mod.MAX_DURATION:
+                raise RuntimeFailure(
+                    "E703", f"{what} = {d:g} s is longer than the longest motion the planner "
+                    f"makes ({traj_mod.MAX_DURATION:g} s)", span)
+        return d
+
     def _speed_factor(self) -> float:
         """The SPEED_FACTOR variable (1 until the program assigns it)."""
         if not self._sf_known:
@@ -1612,14 +1745,14 @@ class Executor:
 
     def _profile_limits(
         self, mv: ir.Move, robot: Robot, limits: Limits, env: _Env
-    ) -> Generator[_Wait, None, Limits]:
+    ) -> Generator[_Wait | _Gen, Any, Limits]:
         assert mv.profile is not None and isinstance(mv.target, ir.JointTarget)
         speed = float((yield from self._evg(mv.profile.speed, env)))
         acc = float((yield from self._evg(mv.profile.acceleration, env)))
         dec = float((yield from self._evg(mv.profile.deceleration, env)))
-        if min(speed, acc, dec) <= 0:
+        if not min(speed, acc, dec) > 0 or not math.isfinite(speed + acc + dec):
             raise RuntimeFailure(
-                "E715", "speed, acceleration and deceleration must be positive", mv.profile.span
+                "E715", "speed, acceleration and deceleration must be positive numbers", mv.profile.span
             )
         v, a = limits.velocity.copy(), limits.acceleration.copy()
         for j in mv.target.joints:
@@ -1638,9 +1771,9 @@ class Executor:
 
     def _deproach(
         self, d: ir.Deproach, base: FloatArray, env: _Env
-    ) -> Generator[_Wait, None, FloatArray | None]:
+    ) -> Generator[_Wait | _Gen, Any, FloatArray | None]:
         value = yield from self._evg(d.value, env)
-        arr = np.asarray(value, dtype=float)
+        arr = _finite_array(value, d.span, "an APPROACH or DEPARTURE")
         if d.kind == "frame" or arr.shape == (4, 4):
             return arr
         norm = float(np.linalg.norm(arr))
@@ -1699,24 +1832,25 @@ class Executor:
     # ------------------------------------------------------------------ force control
     def _force_control(
         self, mv: ir.Move, robot: Robot, nominal: Trajectory, env: _Env, rel: FloatArray
-    ) -> Generator[_Wait, None, _ForceControl]:
+    ) -> Generator[_Wait | _Gen, Any, _ForceControl]:
         frame = np.eye(4)
         if mv.force_frame is not None:
-            frame = np.asarray((yield from self._evg(mv.force_frame, env)), dtype=float)
+            frame = _finite_array((yield from self._evg(mv.force_frame, env)), mv.force_frame.span,
+                                  "FORCE_FRAME")
         in_hand = mv.force_frame_mode == "hand"
         axes: list[tuple[str, Callable[[], FloatArray], float]] = []
         for spec in mv.forces:
-            axis = np.asarray((yield from self._evg(spec.axis, env)), dtype=float)
+            axis = _finite_array((yield from self._evg(spec.axis, env)), spec.axis.span, "a force axis")
             norm = float(np.linalg.norm(axis))
             if norm < 1e-12:
                 raise RuntimeFailure("E705", "a force axis cannot be the zero vector", spec.axis.span)
-            value = float((yield from self._evg(spec.value, env)))
+            value = _finite((yield from self._evg(spec.value, env)), spec.value.span, "a force or torque")
             local = frame[:3, :3] @ (axis / norm)
             arm = env.arm or self._default_arm()
             axes.append((spec.kind, self._axis_fn(local, arm if in_hand else None), value))
         stiffness = []
         for s in mv.stiffness:
-            stiffness.append(float((yield from self._evg(s, env))))
+            stiffness.append(_finite((yield from self._evg(s, env)), s.span, "a STIFFNESS"))
         q0 = nominal.start
         control = _ForceControl(
             robot, nominal, robot.fk(q0), axes, tuple(stiffness), [0.0] * len(axes), q0.copy()
@@ -1814,6 +1948,8 @@ def _plan_pieces(pieces: list[_Piece], limits: Limits, duration: float | None,
     total = sum(t.duration for t in fastest)
     if duration is not None and duration < 0:
         duration, relation = -duration * total, "exactly"
+        if duration > traj_mod.MAX_DURATION:
+            raise _TooLong(duration)
     if duration is None:
         return traj_mod.concatenate(fastest)
     if relation == "at_most":
@@ -1840,6 +1976,41 @@ def _plan_pieces(pieces: list[_Piece], limits: Limits, duration: float | None,
     planned = [pc.plan(limits, pc.fixed() + (t.duration - pc.fixed()) * factor)
                for pc, t in zip(pieces, fastest, strict=True)]
     return traj_mod.concatenate(planned)
+
+
+def _finite(value: Value, span: Span, what: str) -> float:
+    """``value`` as a float; E705 unless it is a finite number."""
+    try:
+        x = float(value)
+    except (TypeError, ValueError, OverflowError):
+        raise RuntimeFailure("E705", f"{what} must be a number, not {format_value(value)}", span) from None
+    if not math.isfinite(x):
+        raise RuntimeFailure("E705", f"{what} must be a finite number, not {x:g}", span)
+    return x
+
+
+def _index(value: Value, span: Span, what: str = "an index") -> int:
+    """An index, array bound or CASE selector as an int (truncated); E705 unless finite."""
+    return int(_finite(value, span, what))
+
+
+def _finite_array(value: Value, span: Span, what: str) -> FloatArray:
+    """A vector, rotation or frame as a float array; E705 if it has an infinite or nan entry."""
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise RuntimeFailure("E705", f"{what} must be a vector or a frame", span) from None
+    if not np.isfinite(arr).all():
+        raise RuntimeFailure("E705", f"{what} has an infinite or undefined (nan) coordinate", span)
+    return arr
+
+
+def _finite_pose(value: Value, span: Span, what: str) -> FloatArray:
+    """A motion point: a frame (4×4) with finite entries."""
+    arr = _finite_array(value, span, what)
+    if arr.shape != (4, 4):
+        raise RuntimeFailure("E705", f"{what} must be a frame", span)
+    return arr
 
 
 def _only_wrist_singular(message: str) -> bool:

@@ -1,7 +1,12 @@
-"""The run report: the JSON document ``robolang run --report`` writes (mm and degrees, as the CLI)."""
+"""The run report: the JSON document ``robolang run --report`` writes (mm and degrees, as the CLI).
+
+Strict JSON has no NaN or Infinity: a non-finite number anywhere in the report (a joint or
+pose after a failed run, a time) is written as ``null``, so any JSON reader takes the report.
+"""
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -11,18 +16,34 @@ from robolang.spatial.rotation import quaternion_xyzw
 from robolang.spatial.types import FloatArray
 
 
-def _clean(x: float, digits: int = 6) -> float:
-    v = round(float(x), digits)
+def _clean(x: float, digits: int = 6) -> float | None:
+    v = float(x)
+    if not math.isfinite(v):
+        return None
+    v = round(v, digits)
     return 0.0 if v == 0 else v
 
 
-def _frame_mm(t: FloatArray) -> list[list[float]]:
+def json_safe(value: Any) -> Any:
+    """``value`` (dicts, lists, tuples, numbers, strings) with every non-finite float as None."""
+    if isinstance(value, float | np.floating):
+        return float(value) if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: json_safe(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [json_safe(v) for v in value]
+    return value
+
+
+def _frame_mm(t: FloatArray) -> list[list[float | None]]:
     m = np.array(t, dtype=float)
     m[:3, 3] *= 1000.0
     return [[_clean(v) for v in row] for row in m]
 
 
-def _quaternion_xyzw(r: FloatArray) -> list[float]:
+def _quaternion_xyzw(r: FloatArray) -> list[float | None]:
+    if not np.isfinite(r).all():
+        return [None] * 4
     return [_clean(v, 9) for v in quaternion_xyzw(r)]
 
 
@@ -38,10 +59,13 @@ def _arm_json(arm: dict[str, Any]) -> dict[str, Any]:
 
 
 def report(result: RunResult, program: str, backend: str, cell: str) -> dict[str, Any]:
-    """The report as a JSON-ready dict (see docs/pages/execution.md for the fields)."""
+    """The report as a JSON-ready dict (see docs/pages/execution.md for the fields).
+
+    Non-finite numbers are None (``null``): ``json.dumps(…, allow_nan=False)`` takes it.
+    """
     arms = {name: _arm_json(a) for name, a in result.arms.items()}
     first = next(iter(arms.values()), None)
-    return {
+    out: dict[str, Any] = json_safe({
         "program": program,
         "backend": backend,
         "cell": cell,
@@ -64,4 +88,25 @@ def report(result: RunResult, program: str, backend: str, cell: str) -> dict[str
             for e in result.events
         ],
         "diagnostics": [d.to_json() for d in result.diagnostics],
+    })
+    return out
+
+
+def not_run_report(program: str, backend: str, cell: str | None, status: str, message: str, exit_code: int,
+                   diagnostics: list[dict[str, object]]) -> dict[str, Any]:
+    """The report of a run that ended before it had a result: the same fields, nothing simulated."""
+    return {
+        "program": program,
+        "backend": backend,
+        "cell": cell,
+        "status": status,
+        "message": message,
+        "exit_code": exit_code,
+        "sim_time_s": 0.0,
+        "statements_executed": 0,
+        "final": None,
+        "arms": {},
+        "objects": {},
+        "events": [],
+        "diagnostics": diagnostics,
     }
