@@ -23,7 +23,9 @@ nav:
   - REPL and teaching: repl.md
   - World modelling (GDP): world-modelling.md
   - Task-level programming: task-level.md
+  - Reproducibility: reproducibility.md
   - Command line: cli.md
+  - Fuzzing: fuzzing.md
 markdown_extensions:
   - toc:
       permalink: true

@@ -6,6 +6,10 @@ asks PyBullet for contacts closer than a margin. Free motion is first tried as t
 joint path (checked every degree); when that collides, OMPL's RRT-Connect searches the joint
 space with the same check, and OMPL's simplifier shortens the path (shortcutting and
 smoothing). The result is a list of via configurations.
+
+The plan depends only on its inputs and :data:`SEED`: OMPL's seed is set afresh before every
+plan, and RRT-Connect and the simplifier stop on a count of collision checks
+(:data:`CHECK_BUDGET`), never on the clock, so a slow or busy machine plans the same path.
 """
 
 from __future__ import annotations
@@ -31,9 +35,13 @@ from robolang.workcell.cell import Cell
 MARGIN = 0.01
 #: Joint-space resolution of the collision checks along a path (rad).
 STEP = math.radians(1.0)
-#: OMPL's random seed (set once per process, before its first random number).
+#: OMPL's random seed, set afresh before every plan (see _rrt_connect).
 SEED = 20261214
-_SEEDED = False
+#: What one RRT-Connect attempt (and, separately, the simplification of its path) may spend:
+#: collision checks, a count — never a time, so that the plan cannot depend on the machine.
+CHECK_BUDGET = 10000
+#: RRT-Connect attempts, each with its own budget, before the motion is declared impossible.
+ATTEMPTS = 3
 
 
 class PlanningError(Exception):
@@ -58,6 +66,7 @@ class Probe:
         self.c = self.world.client
         self.held: tuple[int, FloatArray] | None = None  # (body uid, tool ← object)
         self.ignore: set[int] = set()
+        self._opening = math.nan  # the fingers' opening last set (nan: not yet)
 
     def close(self) -> None:
         """Disconnect."""
@@ -78,10 +87,12 @@ class Probe:
         self.held = (self.world.dynamic[name], tool_to_obj)
 
     def _set(self, q: FloatArray, opening: float) -> None:
-        for j, v in zip(self.arm.joints, q, strict=True):
-            p.resetJointState(self.arm.uid, j, float(v), physicsClientId=self.c)
-        for f in self.arm.fingers:
-            p.resetJointState(self.arm.uid, f, opening / 2, physicsClientId=self.c)
+        p.resetJointStatesMultiDof(self.arm.uid, self.arm.joints, [[float(v)] for v in q],
+                                   physicsClientId=self.c)  # one call: most of a check's cost was here
+        if opening != self._opening:  # a plan keeps the hand's opening: set it when it changes
+            half = [[opening / 2]] * len(self.arm.fingers)
+            p.resetJointStatesMultiDof(self.arm.uid, self.arm.fingers, half, physicsClientId=self.c)
+            self._opening = opening
         if self.held is not None:
             uid, rel = self.held
             self.world.place_body(self.world.names[uid], self.arm.robot.fk(q) @ rel)
@@ -115,28 +126,46 @@ class Probe:
 
 
 def free_path(probe: Probe, start: FloatArray, goal: FloatArray, opening: float,
-              time_limit: float = 2.0) -> Path:
-    """A collision-free joint path start → goal (see the module doc); PlanningError if none."""
-    t0 = time.perf_counter()
+              budget: int | None = None) -> Path:
+    """A collision-free joint path start → goal (see the module doc); PlanningError if none.
+
+    ``budget`` (default :data:`CHECK_BUDGET`) bounds each RRT-Connect attempt by collision
+    checks, never by time: the path depends only on the inputs and :data:`SEED`, not on how
+    fast or busy the machine is.
+    """
+    t0 = time.perf_counter()  # reported in Path.seconds only: no decision reads the clock
     for q, what in ((start, "start"), (goal, "goal")):
         why = probe.collides(q, opening)
         if why is not None:
             raise PlanningError(f"the {what} of the free motion is not clear: {why}")
     if probe.segment_clear(start, goal, opening) is None:
         return Path((start, goal), "straight", time.perf_counter() - t0)
-    waypoints = _rrt_connect(probe, start, goal, opening, time_limit)
+    waypoints = _rrt_connect(probe, start, goal, opening, CHECK_BUDGET if budget is None else budget)
     return Path(tuple(waypoints), "RRT-Connect", time.perf_counter() - t0)
 
 
+class _Budget:
+    """A deterministic termination condition: true once ``limit`` collision checks were made."""
+
+    def __init__(self, limit: int) -> None:
+        self.limit = limit
+        self.checks = 0
+
+    def spent(self) -> bool:
+        return self.checks >= self.limit
+
+
 def _rrt_connect(probe: Probe, start: FloatArray, goal: FloatArray, opening: float,
-                 time_limit: float) -> list[FloatArray]:
+                 budget: int) -> list[FloatArray]:
     from ompl import base as ob, geometric as og, util as ou
 
     ou.setLogLevel(ou.LogLevel.LOG_NONE)
-    global _SEEDED
-    if not _SEEDED:  # one fixed seed per process: the same task synthesises the same program
-        ou.RNG.setSeed(SEED)
-        _SEEDED = True
+    # Every call starts OMPL's seed sequence afresh, before anything below makes a sampler or the
+    # simplifier (each takes the next seed of that sequence when it is made): the same problem
+    # gets the same path whatever was planned before in this process. (OMPL logs that a seed
+    # set after the first random number breaks determinism across a process's plans — which is
+    # what re-seeding each plan restores; the log is off.)
+    ou.RNG.setSeed(SEED)
     robot = probe.arm.robot
     n = robot.dof
     space = ob.RealVectorStateSpace(n)
@@ -146,8 +175,10 @@ def _rrt_connect(probe: Probe, start: FloatArray, goal: FloatArray, opening: flo
         bounds.setHigh(i, float(j.upper))
     space.setBounds(bounds)
     setup = og.SimpleSetup(space)
+    count = _Budget(budget)
 
     def valid(state: object) -> bool:
+        count.checks += 1
         q = np.array([state[i] for i in range(n)])  # type: ignore[index]
         return probe.collides(q, opening) is None
 
@@ -159,22 +190,21 @@ def _rrt_connect(probe: Probe, start: FloatArray, goal: FloatArray, opening: flo
         a[i], b[i] = float(start[i]), float(goal[i])
     setup.setStartAndGoalStates(a, b)
     setup.setPlanner(og.RRTConnect(info))
-    deadline = time.perf_counter() + time_limit
     why = "no path"
     try:
         setup.setup()
         info.setStateValidityCheckingResolution(STEP / 2 / (space.getMaximumExtent() or 1.0))
-        for _attempt in range(3):  # RRT-Connect is randomised: a path that fails our check is retried
-            left = deadline - time.perf_counter()
-            if left <= 0:
-                break
+        for _attempt in range(ATTEMPTS):  # RRT-Connect is randomised: a path that fails our check is retried
             setup.clear()
-            solved = setup.solve(left)
+            count.checks = 0
+            solved = setup.solve(ob.PlannerTerminationCondition(count.spent))
             if not solved or not setup.haveExactSolutionPath():
-                why = f"no collision-free path found in {time_limit:g} s (RRT-Connect)"
+                why = (f"no collision-free path found (RRT-Connect, {ATTEMPTS} attempts of {budget} "
+                       f"collision check{'' if budget == 1 else 's'} each)")
                 continue
             raw = _states(setup.getSolutionPath(), n)
-            setup.simplifySolution()
+            count.checks = 0  # the simplifier has a budget of its own, as large
+            setup.simplifySolution(ob.PlannerTerminationCondition(count.spent))
             for candidate in (_states(setup.getSolutionPath(), n), raw):
                 # OMPL checks motions at its own resolution; ours is the one the run needs
                 blocked = next((w for u, v in itertools.pairwise(candidate)
