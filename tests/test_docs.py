@@ -3,7 +3,8 @@
 * ``python`` blocks of a page run in order in one namespace;
 * ``console`` blocks: each ``$ robolang …`` line runs as a subprocess; the lines after it, up
   to the next ``$``, are its expected stdout+stderr, and an optional last ``[exit N]`` line
-  is its expected exit code (default 0);
+  is its expected exit code (default 0); ```` ```console approx=0.1 ```` lets every number
+  differ by that fraction (PyBullet runs, which agree across CPUs only to a tolerance);
 * ``toml`` blocks of the robot page are loaded as robot model files;
 * ``al`` and ``aml`` blocks are checked: no errors and no warnings, unless the fence says which codes it
   expects (```` ```al errors=E301 ```` or ```` warns=W101 ````); ``file=NAME.al`` also writes the
@@ -33,13 +34,40 @@ FENCE = re.compile(r"^ *```([\w-]*)([^\n]*)\n(.*?)^ *```", re.MULTILINE | re.DOT
 
 
 def _blocks(kind: str) -> list[tuple[str, int, str]]:
+    return [(page, line, code) for page, line, _, code in _blocks_with_info(kind)]
+
+
+def _blocks_with_info(kind: str) -> list[tuple[str, int, str, str]]:
     out = []
     for page in DOCUMENTS:
         text = page.read_text(encoding="utf-8")
         for m in FENCE.finditer(text):
             if m.group(1) == kind:
-                out.append((page.name, text.count("\n", 0, m.start()) + 1, m.group(3)))
+                out.append((page.name, text.count("\n", 0, m.start()) + 1, m.group(2).strip(), m.group(3)))
     return out
+
+
+NUMBER = re.compile(r"-?\d+(?:\.\d+)?(?:e[-+]?\d+)?")
+
+
+def _same_output(got: list[str], expected: list[str], approx: float | None) -> bool:
+    """Equal lines; with ``approx``, numbers may differ by that fraction (physics across CPUs).
+
+    A PyBullet run is bit-identical on one machine but not across CPUs (see
+    docs/pages/reproducibility.md): its printed forces and times agree only to a tolerance.
+    """
+    got = [g.rstrip() for g in got]
+    expected = [e.rstrip() for e in expected]
+    if approx is None or len(got) != len(expected):
+        return got == expected
+    for g, e in zip(got, expected, strict=True):
+        if NUMBER.sub("#", g) != NUMBER.sub("#", e):
+            return False
+        for a, b in zip(NUMBER.findall(g), NUMBER.findall(e), strict=True):
+            x, y = float(a), float(b)
+            if abs(x - y) > approx * max(abs(x), abs(y)) + 1e-9:
+                return False
+    return True
 
 
 def _al_blocks(kinds: tuple[str, ...] = ("al", "aml")) -> list[tuple[str, int, dict[str, str], str]]:
@@ -90,12 +118,14 @@ def test_python_blocks_run(page: str) -> None:
             raise AssertionError(f"docs/pages/{page}:{line}: block failed: {exc!r}") from exc
 
 
-CONSOLE = _blocks("console")
+CONSOLE = _blocks_with_info("console")
 
 
-@pytest.mark.parametrize(("page", "line", "block"), CONSOLE,
-                         ids=[f"{p}:{n}" for p, n, _ in CONSOLE])
-def test_console_blocks_match(page: str, line: int, block: str, tmp_path: Path) -> None:
+@pytest.mark.parametrize(("page", "line", "info", "block"), CONSOLE,
+                         ids=[f"{p}:{n}" for p, n, _, _ in CONSOLE])
+def test_console_blocks_match(page: str, line: int, info: str, block: str, tmp_path: Path) -> None:
+    options = dict(item.split("=", 1) for item in info.split())
+    approx = float(options["approx"]) if "approx" in options else None
     lines = block.splitlines()
     starts = [i for i, text in enumerate(lines) if text.startswith("$ ")]
     assert starts and starts[0] == 0, f"{page}:{line}: a console block starts with '$ '"
@@ -112,8 +142,8 @@ def test_console_blocks_match(page: str, line: int, block: str, tmp_path: Path) 
         proc = subprocess.run([sys.executable, "-m", "robolang", *argv[1:]],
                               capture_output=True, text=True, timeout=120, cwd=tmp_path)
         got = (proc.stdout + proc.stderr).rstrip("\n").splitlines()
-        assert [g.rstrip() for g in got] == [e.rstrip() for e in expected], (
-            f"{page}:{line + 1 + start}: output of {lines[start]!r} differs"
+        assert _same_output(got, expected, approx), (
+            f"{page}:{line + 1 + start}: output of {lines[start]!r} differs:\n" + "\n".join(got)
         )
         assert proc.returncode == code, f"{page}:{line + 1 + start}: exit {proc.returncode}"
 

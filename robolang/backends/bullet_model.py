@@ -34,6 +34,8 @@ FINGER_JOINTS = ("finger_left_joint", "finger_right_joint")
 def gripper_urdf(robot: Robot, max_opening: float) -> str:
     """URDF text: ``robot`` (its tool transform is the fingertips' centre) with the gripper."""
     tool = np.array(robot.tool_matrix)
+    if not (math.isfinite(max_opening) and max_opening > 0 and np.all(np.isfinite(tool))):
+        raise ValueError(f"the gripper needs a finite tool and a positive opening (got {max_opening!r})")
     offset = tool[:3, :3].T @ tool[:3, 3]
     if abs(offset[0]) > 1e-9 or abs(offset[1]) > 1e-9 or offset[2] < PALM_LENGTH + 0.01:
         raise ValueError(
@@ -111,6 +113,20 @@ def _ring_and_outline(size: tuple[float, float, float], hole: tuple[float, float
     return ring, outline
 
 
+def check_drilled_block(size: tuple[float, float, float], hole: tuple[float, float, float, float]) -> None:
+    """ValueError unless the block's sizes are finite and positive and its hole lies inside its top.
+
+    The cell file is checked when it is loaded (robolang.workcell.cell); this guards every other
+    caller, since PyBullet crashes, rather than raises, on some meshes.
+    """
+    values = (*size, *hole)
+    if not all(math.isfinite(v) for v in values) or min(size) <= 0 or min(hole[:2]) <= 0:
+        raise ValueError(f"a drilled block needs finite positive sizes, got size {size}, hole {hole}")
+    diameter, depth, hx, hy = hole
+    if abs(hx) + diameter / 2 >= size[0] / 2 or abs(hy) + diameter / 2 >= size[1] / 2 or depth > size[2]:
+        raise ValueError(f"the hole {hole} does not fit inside the block {size}")
+
+
 def block_with_hole_mesh(size: tuple[float, float, float], hole: tuple[float, float, float, float],
                          segments: int = 24) -> tuple[list[list[float]], list[int]]:
     """A closed triangle mesh of a box (centred at the origin) with a blind vertical hole (its look).
@@ -119,6 +135,7 @@ def block_with_hole_mesh(size: tuple[float, float, float], hole: tuple[float, fl
     circle and the box outline, seen from the hole's centre (the outline is star-shaped from
     any interior point), so each circle vertex pairs with the outline point on the same ray.
     """
+    check_drilled_block(size, hole)
     sz = size[2] / 2
     _, depth, hx, hy = hole
     ring, outline = _ring_and_outline(size, hole, segments)

@@ -295,134 +295,354 @@ def robot(name: str) -> Robot:
     return _load_shipped(key)
 
 
-def _table_lines(text: str, header: str) -> list[int]:
+# ---- validating TOML files (robot models here, workcells in robolang.workcell.cell) --------
+
+
+@dataclass(frozen=True)
+class Range:
+    """The values a number of a model or cell file may take, in SI (after the file's unit).
+
+    ``low`` … ``high``, ``low`` itself excluded when ``open_low`` (a positive quantity); NaN and
+    ±inf never pass. ``text`` is how messages say it ("a size from 0.1 mm to 1 km").
+    """
+
+    low: float
+    high: float
+    text: str
+    open_low: bool = False
+
+    def admits(self, value: float) -> bool:
+        """True when ``value`` (SI) is finite and within the range."""
+        if not math.isfinite(value):
+            return False
+        return (value > self.low if self.open_low else value >= self.low) and value <= self.high
+
+
+#: Lengths and angles of model and cell files (SI). Positions of a workcell lie within 1 km of
+#: the station origin, sizes from 0.1 mm to 1 km, angles within ten turns either way.
+MAX_COORDINATE = 1000.0
+MIN_SIZE = 1e-4
+MAX_ANGLE = 20 * math.pi
+COORDINATE = Range(-MAX_COORDINATE, MAX_COORDINATE, "a finite coordinate within ±1000 m")
+SIZE = Range(MIN_SIZE, MAX_COORDINATE, "a size from 0.1 mm to 1000 m")
+ANGLE = Range(-MAX_ANGLE, MAX_ANGLE, "a finite angle within ±3600°")
+RATE = Range(1e-6, 1e6, "a rate from 1e-6 to 1e6 in SI units (rad or m per second, per s², per s³)")
+LINK_MASS = Range(1e-6, 1e4, "a mass from 1e-6 to 10000 kg")
+
+_HEADER = re.compile(r"^[ \t]*\[\[?[ \t]*[A-Za-z0-9_.\"' -]+?[ \t]*\]\]?[ \t]*(#.*)?$")
+
+
+@dataclass(frozen=True)
+class Place:
+    """A table of a TOML file, for messages: ``file:line: label: …`` with the key's own line.
+
+    ``line`` is the table's header line (0: the file's top level); :meth:`at` finds the line
+    where a key of the table is written, so a message points at the offending value.
+    """
+
+    file: str
+    lines: tuple[str, ...] = ()
+    line: int = 0
+    label: str = ""
+    by_key: bool = True  # False: every message names the table's line (a robot's [[joint]])
+
+    def key_line(self, key: str | None) -> int:
+        """The line of ``key = …`` inside this table (the table's own line when not found)."""
+        if key and self.by_key:
+            first = re.escape(key.split(".")[0])
+            pattern = re.compile(rf"^[ \t]*(?:{first}|\"{first}\"|'{first}')[ \t]*[=.]")
+            for n in range(self.line + 1, len(self.lines) + 1):
+                text = self.lines[n - 1]
+                if _HEADER.match(text):  # the next table: the key is not written here
+                    break
+                if pattern.match(text):
+                    return n
+            if self.line == 0:  # a key of the top level may be a table of its own: [key], [[key]]
+                table = re.compile(rf"^[ \t]*\[\[?[ \t]*{first}[ \t]*[\].]")
+                return next((n for n, text in enumerate(self.lines, 1) if table.match(text)), 0)
+        return self.line
+
+    def at(self, key: str | None = None) -> str:
+        """``file:line[: label]`` for a key of the table (or the table itself)."""
+        n = self.key_line(key)
+        head = f"{self.file}:{n}" if n else self.file
+        return f"{head}: {self.label}" if self.label else head
+
+    def table(self, line: int, label: str = "", by_key: bool = True) -> Place:
+        """Another table of the same file."""
+        return Place(self.file, self.lines, line, label, by_key)
+
+    def __str__(self) -> str:
+        return self.at()
+
+
+def table_lines(text: str, header: str) -> list[int]:
+    """The lines of the ``[[header]]`` tables of a TOML text, in order."""
     pattern = re.compile(rf"^[ \t]*\[\[[ \t]*{re.escape(header)}[ \t]*\]\]", re.MULTILINE)
     return [text.count("\n", 0, m.start()) + 1 for m in pattern.finditer(text)]
 
 
-def load_robot_file(path: Path) -> Robot:
-    """Read and validate a robot model file; errors name the file and line."""
+def checked(value: object, where: str, what: str, rng: Range, scale: float = 1.0, unit: str = "",
+            error: type[ValueError] | None = None) -> float:
+    """``value`` × ``scale`` (SI) when it is a number within ``rng``; else the file's error.
+
+    The message names the value as written, in the file's unit: ``f.toml:7: head.diameter
+    must be a size from 0.1 mm to 1000 m, got -1 in``.
+    """
+    err = error or RobotModelError
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise err(f"{where}: {what} must be a number, got {value!r}")
     try:
-        text = path.read_text(encoding="utf-8")
+        si = float(value) * scale
+    except OverflowError:  # an integer too large for a float
+        si = math.inf
+    if not rng.admits(si):
+        shown = repr(value)
+        if len(shown) > 24:  # a 400-digit integer
+            shown = f"{shown[:8]}…({len(shown)} digits)"
+        raise err(f"{where}: {what} must be {rng.text}, got {shown}{' ' + unit if unit else ''}")
+    return si
+
+
+def text_value(value: object, where: str, what: str, error: type[ValueError] | None = None,
+               pattern: str | None = None, shape: str = "") -> str:
+    """A string value of a file (optionally matching ``pattern``, described by ``shape``)."""
+    err = error or RobotModelError
+    if not isinstance(value, str):
+        raise err(f"{where}: {what} must be a string, got {value!r}")
+    if pattern is not None and not re.fullmatch(pattern, value):
+        raise err(f"{where}: {what} {value!r} is not {shape}")
+    return value
+
+
+def unknown_keys(table: Mapping[str, Any], known: Iterable[str], place: Place, what: str,
+                 error: type[ValueError] | None = None) -> None:
+    """Refuse a key the table does not have (a typo would otherwise be ignored)."""
+    err = error or RobotModelError
+    allowed = list(known)
+    for key in table:
+        if key not in allowed:
+            close = difflib.get_close_matches(str(key), allowed, n=1, cutoff=0.6)
+            hint = f" (did you mean {close[0]!r}?)" if close else f" (known: {', '.join(allowed)})"
+            raise err(f"{place.at(str(key))}: {what} has no key {key!r}{hint}")
+
+
+def read_toml(path: Path, what: str, error: type[ValueError]) -> tuple[str, dict[str, Any]]:
+    """The text and data of a TOML file; unreadable, non-UTF-8 or invalid files are ``error``."""
+    try:
+        raw = path.read_bytes()
+    except FileNotFoundError:
+        raise error(f"{path}: no such {what}") from None
+    except IsADirectoryError:
+        raise error(f"{path}: cannot read the {what}: it is a folder") from None
     except OSError as exc:
-        raise RobotModelError(f"{path}: cannot read robot model: {exc.strerror}") from None
+        raise error(f"{path}: cannot read the {what}: {exc.strerror or exc}") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        bad = raw.count(b"\n", 0, exc.start) + 1
+        reason = f"{exc.reason} at byte {exc.start}"
+        raise error(f"{path}:{bad}: the {what} is not UTF-8 text ({reason})") from None
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         line = getattr(exc, "lineno", None)
         where = f"{path}:{line}" if line else str(path)
-        raise RobotModelError(f"{where}: invalid TOML: {exc.msg if hasattr(exc, 'msg') else exc}") from None
-    return _robot_from_data(data, path, _table_lines(text, "joint"))
+        raise error(f"{where}: invalid TOML: {getattr(exc, 'msg', exc)}") from None
+    return text, data
 
 
-def _number(value: object, where: str, what: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        raise RobotModelError(f"{where}: {what} must be a number, got {value!r}")
-    return float(value)
+def load_robot_file(path: Path) -> Robot:
+    """Read and validate a robot model file; errors name the file, the line and the value."""
+    text, data = read_toml(path, "robot model", RobotModelError)
+    return _robot_from_data(data, Place(str(path), tuple(text.splitlines())), table_lines(text, "joint"))
 
 
-def _robot_from_data(data: dict[str, Any], path: Path, joint_lines: list[int]) -> Robot:
-    where_file = str(path)
-    try:
-        length = units.unit(str(data.get("length_unit", "m")))
-        angle = units.unit(str(data.get("angle_unit", "rad")))
-    except ValueError as exc:
-        raise RobotModelError(f"{where_file}: {exc}") from None
-    if length.dim != units.LENGTH or angle.dim != units.ANGLE:
-        raise RobotModelError(f"{where_file}: length_unit/angle_unit have the wrong dimension")
+#: The keys of a model file and of its [[joint]] tables.
+MODEL_KEYS = ("name", "title", "length_unit", "angle_unit", "ik", "base", "tool", "joint", "postures")
+JOINT_KEYS = ("name", "type", "theta", "alpha", "a", "d", "offset", "range", "max_velocity",
+              "max_acceleration", "max_jerk", "mass")
+#: The ``ik`` key's values (robolang.kinematics.ik.closed_form; ``numeric`` for any arm).
+IK_SOLVERS = ("numeric", "puma560", "stanford", "cartesian", "cylindrical", "planar2")
+_NAME = r"[A-Za-z0-9_][A-Za-z0-9_.+-]*"
+
+
+def file_units(data: Mapping[str, Any], place: Place,
+               error: type[ValueError]) -> tuple[units.Unit, units.Unit]:
+    """The file's ``length_unit`` and ``angle_unit`` (m and rad when left out)."""
+    out = []
+    for key, default, dim in (("length_unit", "m", units.LENGTH), ("angle_unit", "rad", units.ANGLE)):
+        name = text_value(data.get(key, default), place.at(key), key, error)
+        try:
+            u = units.unit(name)
+        except ValueError as exc:
+            raise error(f"{place.at(key)}: {key}: {exc}") from None
+        if u.dim != dim or not math.isfinite(u.scale) or u.scale <= 0:
+            kind = "length" if dim == units.LENGTH else "angle"
+            raise error(f"{place.at(key)}: {key} {name!r} is not a unit of {kind}")
+        out.append(u)
+    return out[0], out[1]
+
+
+def _robot_from_data(data: dict[str, Any], place: Place, joint_lines: list[int]) -> Robot:
+    unknown_keys(data, MODEL_KEYS, place, "a robot model")
+    length, angle = file_units(data, place, RobotModelError)
     rows_data = data.get("joint")
     if not isinstance(rows_data, list) or not rows_data:
-        raise RobotModelError(f"{where_file}: a robot needs at least one [[joint]] table")
+        raise RobotModelError(f"{place.at('joint')}: a robot needs at least one [[joint]] table")
     rows: list[DHRow] = []
     joints: list[Joint] = []
     for i, jd in enumerate(rows_data):
-        line = joint_lines[i] if i < len(joint_lines) else None
-        where = f"{where_file}:{line}" if line else where_file
-        where = f"{where}: joint {i + 1}"
+        # a joint's mistakes name the joint's table (its [[joint]] line) and the key
+        jp = place.table(joint_lines[i] if i < len(joint_lines) else 0, f"joint {i + 1}", by_key=False)
+        if not isinstance(jd, dict):
+            raise RobotModelError(f"{jp.at()}: a [[joint]] is a table, got {jd!r}")
         for key in ("type", "theta", "alpha", "a", "d", "range"):
             if key not in jd:
-                raise RobotModelError(f"{where}: missing {key!r}")
+                raise RobotModelError(f"{jp.at()}: missing {key!r}")
+        unknown_keys(jd, JOINT_KEYS, jp, "a [[joint]]")
+        kind = text_value(jd["type"], jp.at(), "type")
         try:
-            jtype = JointType(str(jd["type"]).lower())
+            jtype = JointType(kind.lower())
         except ValueError:
             raise RobotModelError(
-                f"{where}: type must be 'revolute' or 'prismatic', got {jd['type']!r}"
+                f"{jp.at()}: type must be 'revolute' or 'prismatic', got {jd['type']!r}"
             ) from None
-        var = angle.scale if jtype is JointType.REVOLUTE else length.scale
+        revolute = jtype is JointType.REVOLUTE
+        var, var_range = (angle, ANGLE) if revolute else (length, COORDINATE)
+        var_unit = var.name
+
+        def num(key: str, rng: Range, scale: float, unit: str, default: object = None,
+                jd: dict[str, Any] = jd, jp: Place = jp) -> float:
+            return checked(jd.get(key, default), jp.at(), key, rng, scale, unit)
+
         rng = jd["range"]
         if not isinstance(rng, list) or len(rng) != 2:
-            raise RobotModelError(f"{where}: range must be [lower, upper]")
-        lo, hi = (_number(v, where, "range") * var for v in rng)
+            raise RobotModelError(f"{jp.at()}: range must be [lower, upper], got {rng!r}")
+        lo, hi = (checked(v, jp.at(), "range", var_range, var.scale, var_unit) for v in rng)
         if lo >= hi:
-            raise RobotModelError(f"{where}: range lower bound must be below the upper bound")
+            raise RobotModelError(f"{jp.at()}: range lower bound must be below the upper bound")
         rows.append(
             DHRow(
                 joint_type=jtype,
-                theta=_number(jd["theta"], where, "theta") * angle.scale,
-                d=_number(jd["d"], where, "d") * length.scale,
-                a=_number(jd["a"], where, "a") * length.scale,
-                alpha=_number(jd["alpha"], where, "alpha") * angle.scale,
-                offset=_number(jd.get("offset", 0), where, "offset") * var,
+                theta=num("theta", ANGLE, angle.scale, angle.name),
+                d=num("d", COORDINATE, length.scale, length.name),
+                a=num("a", COORDINATE, length.scale, length.name),
+                alpha=num("alpha", ANGLE, angle.scale, angle.name),
+                offset=num("offset", var_range, var.scale, var_unit, 0),
             )
         )
+        per_s = f"{var_unit}/s"
         joints.append(
             Joint(
-                name=str(jd.get("name", f"joint{i + 1}")),
+                name=text_value(jd.get("name", f"joint{i + 1}"), jp.at(), "name"),
                 joint_type=jtype,
                 lower=lo,
                 upper=hi,
-                max_velocity=_number(jd.get("max_velocity", 1.0), where, "max_velocity") * var,
-                max_acceleration=_number(jd.get("max_acceleration", 2.0), where, "max_acceleration")
-                * var,
-                max_jerk=_number(jd.get("max_jerk", 20.0), where, "max_jerk") * var,
-                mass=_number(jd.get("mass", 1.0), where, "mass"),
+                max_velocity=num("max_velocity", RATE, var.scale, per_s, 1.0),
+                max_acceleration=num("max_acceleration", RATE, var.scale, per_s + "²", 2.0),
+                max_jerk=num("max_jerk", RATE, var.scale, per_s + "³", 20.0),
+                mass=num("mass", LINK_MASS, 1.0, "kg", 1.0),
             )
         )
-    scales = [angle.scale if j.joint_type is JointType.REVOLUTE else length.scale for j in joints]
+    seen: dict[str, int] = {}
+    for k, j in enumerate(joints):
+        if j.name in seen:
+            raise RobotModelError(f"{place.table(joint_lines[k] if k < len(joint_lines) else 0).at()}: "
+                                  f"joint {k + 1}: joint {seen[j.name] + 1} is called {j.name!r} too")
+        seen[j.name] = k
+    scales = [(angle, ANGLE) if j.joint_type is JointType.REVOLUTE else (length, COORDINATE) for j in joints]
     postures: dict[str, tuple[float, ...]] = {}
     if all(r.is_revolute for r in rows):
         postures["figure"] = tuple(r.theta for r in rows)
         # for a revolute row the table's θ is the figure's joint value; the variable is q
-    for pname, values in dict(data.get("postures", {})).items():
+    raw_postures = data.get("postures", {})
+    pp = place.table(header_line(place, "postures"))
+    if not isinstance(raw_postures, dict):
+        raise RobotModelError(f"{place.at('postures')}: [postures] is a table of name = [joint values]")
+    for pname, values in raw_postures.items():
         if not isinstance(values, list) or len(values) != len(rows):
             raise RobotModelError(
-                f"{where_file}: posture {pname!r} needs {len(rows)} values, got {values!r}"
+                f"{pp.at(pname)}: posture {pname!r} needs {len(rows)} values, got {values!r}"
             )
         postures[str(pname)] = tuple(
-            _number(v, where_file, f"posture {pname}") * s for v, s in zip(values, scales, strict=True)
+            checked(v, pp.at(pname), f"posture {pname}", rng, u.scale, u.name)
+            for v, (u, rng) in zip(values, scales, strict=True)
         )
+        for k, (v, joint) in enumerate(zip(postures[str(pname)], joints, strict=True)):
+            if not joint.lower - 1e-9 <= v <= joint.upper + 1e-9:
+                raise RobotModelError(f"{pp.at(pname)}: posture {pname!r}: joint {k + 1} ({joint.name}) "
+                                      f"= {values[k]!r} lies outside its range")
     postures.setdefault("zero", tuple(0.0 for _ in rows))
+    ik = text_value(data.get("ik", "numeric"), place.at("ik"), "ik")
+    if ik not in IK_SOLVERS:
+        raise RobotModelError(f"{place.at('ik')}: ik must be one of {', '.join(IK_SOLVERS)}, got {ik!r}")
     return Robot(
-        name=str(data.get("name", path.stem)),
-        title=str(data.get("title", path.stem)),
+        name=text_value(data.get("name", Path(place.file).stem), place.at("name"), "name", pattern=_NAME,
+                        shape="a model name (letters, digits, _ . + -)"),
+        title=text_value(data.get("title", Path(place.file).stem), place.at("title"), "title"),
         rows=tuple(rows),
         joints=tuple(joints),
         postures=postures,
-        ik_solver=str(data.get("ik", "numeric")),
-        base_matrix=_matrix4(placement(data.get("base"), length, angle, where_file, "base")),
-        tool_matrix=_matrix4(placement(data.get("tool"), length, angle, where_file, "tool")),
-        source=str(path),
+        ik_solver=ik,
+        base_matrix=_matrix4(placement(data.get("base"), length, angle, _table_place(place, "base"), "base")),
+        tool_matrix=_matrix4(placement(data.get("tool"), length, angle, _table_place(place, "tool"), "tool")),
+        source=place.file,
     )
 
 
+def header_line(place: Place, name: str) -> int:
+    """The line of the ``[name]`` table header (0 when the file has none)."""
+    pattern = re.compile(rf"^[ \t]*\[[ \t]*{re.escape(name)}[ \t]*\][ \t]*(#.*)?$")
+    return next((n for n, text in enumerate(place.lines, 1) if pattern.match(text)), 0)
+
+
+def _table_place(place: Place, key: str) -> str | Place:
+    """Where a placement is written: its ``[key]`` table, or the ``key = { … }`` line."""
+    line = header_line(place, key)
+    return place.table(line) if line else place.at(key)
+
+
+PLACEMENT_KEYS = ("xyz", "rotations")
+
+
 def placement(
-    spec: object, length: units.Unit, angle: units.Unit, where: str, what: str
+    spec: object, length: units.Unit, angle: units.Unit, where: str | Place, what: str,
+    error: type[ValueError] | None = None,
 ) -> FloatArray:
     """Read ``{xyz = [...], rotations = [["y", 90], ...]}``.
 
     Translate, then rotate about the moving frame's own axes in order (post-multiplied).
+    Coordinates lie within ±1000 m, angles within ±3600°; ``error`` (default
+    :class:`RobotModelError`) is raised for anything else.
     """
+    err = error or RobotModelError
+    here = where.at() if isinstance(where, Place) else where
+    at_xyz = where.at("xyz") if isinstance(where, Place) else where
+    at_rot = where.at("rotations") if isinstance(where, Place) else where
     if spec is None:
         return np.eye(4)
     if not isinstance(spec, dict):
-        raise RobotModelError(f"{where}: {what} must be a table with xyz and rotations")
+        raise err(f"{here}: {what} must be a table with xyz and rotations, got {spec!r}")
+    if isinstance(where, Place):
+        unknown_keys(spec, PLACEMENT_KEYS, where, what, err)
+    else:
+        for key in spec:
+            if key not in PLACEMENT_KEYS:
+                raise err(f"{here}: {what} has no key {key!r} (it has xyz and rotations)")
     xyz = spec.get("xyz", [0, 0, 0])
     if not isinstance(xyz, list) or len(xyz) != 3:
-        raise RobotModelError(f"{where}: {what}.xyz must have 3 numbers")
+        raise err(f"{at_xyz}: {what}.xyz must have 3 numbers, got {xyz!r}")
+    p = [checked(v, at_xyz, f"{what}.xyz", COORDINATE, length.scale, length.name, err) for v in xyz]
     r = np.eye(3)
     axes = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
-    for step in spec.get("rotations", []):
-        if not (isinstance(step, list) and len(step) == 2 and str(step[0]).lower() in axes):
-            raise RobotModelError(f"{where}: {what}.rotations entries look like [\"z\", 90]")
-        r = r @ rot_axis(axes[str(step[0]).lower()], _number(step[1], where, what) * angle.scale)
-    return homogeneous(r, [_number(v, where, what) * length.scale for v in xyz])
+    steps = spec.get("rotations", [])
+    if not isinstance(steps, list):
+        raise err(f"{at_rot}: {what}.rotations is a list like [[\"z\", 90], [\"x\", 180]], got {steps!r}")
+    for step in steps:
+        if not (isinstance(step, list) and len(step) == 2 and isinstance(step[0], str)
+                and step[0].lower() in axes):
+            raise err(f"{at_rot}: {what}.rotations entries look like [\"z\", 90], got {step!r}")
+        turn = checked(step[1], at_rot, f"{what}.rotations angle", ANGLE, angle.scale, angle.name, err)
+        r = r @ rot_axis(axes[step[0].lower()], turn)
+    return homogeneous(r, p)

@@ -9,6 +9,7 @@ states as relations between the objects' features — ``STATE B: (Bloque1_cara1 
 from __future__ import annotations
 
 import functools
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -114,6 +115,43 @@ def _syntax(exc: UnexpectedInput, source: SourceFile) -> Diagnostic:
     return syntax_error(exc, source, "E920", _READABLE, 6, lambda _ch: _BAD_CHARACTER, "a ';' missing?")
 
 
+#: The largest torque a DRIVE IN may ask for, in its own unit.
+MAX_AMOUNT = 1e6
+_WHOLE = re.compile(r"\d+")
+_FRACTION = re.compile(r"\d+([eE][-+]?\d+)?")
+
+
+def _amount(amount: Tree[Token], source: SourceFile) -> tuple[float, Diagnostic | None]:
+    """A DRIVE IN's torque amount, and W920 when it was written with a decimal comma.
+
+    ``12.5``, ``1.25e1`` and the seed's ``12,5`` (digits, a comma, digits, an optional exponent:
+    ``12,5e1`` is 125) are numbers; ``1e3,0`` or ``1.5,2`` are E920, an amount that is not
+    positive or above :data:`MAX_AMOUNT` is E929.
+    """
+    span = node_span(source, amount)
+    parts = [str(t) for t in amount.children if isinstance(t, Token)]
+    comma = None
+    if len(parts) > 1:
+        whole, fraction = parts
+        if not (_WHOLE.fullmatch(whole) and _FRACTION.fullmatch(fraction)):
+            raise RobolangError([error(
+                "E920", f"'{whole},{fraction}' is not a number: a decimal comma goes between the whole "
+                "number and the digits of its fraction", span,
+                hint="write the amount with a decimal point, like 12.5 or 1.25e1")])
+        text = f"{whole}.{fraction}"
+        value = float(text)
+        comma = warning("W920", f"'{whole},{fraction}' read as {value:g} (a decimal comma)", span,
+                        hint=f"write {text}")
+    else:
+        value = float(parts[0])
+    if not 0 < value <= MAX_AMOUNT:
+        shown = parts[0] if len(parts) == 1 else ",".join(parts)
+        shown = shown if len(shown) <= 20 else f"{shown[:12]}… ({len(shown)} characters)"
+        raise RobolangError([error("E929", f"the torque must be a positive amount up to {MAX_AMOUNT:.0f}, "
+                                   f"not {shown}", span)])
+    return value, comma
+
+
 def parse(source: SourceFile) -> TaskFile:
     """Parse a task file; raises RobolangError (E920, E921) for syntax errors and repeated names."""
     try:
@@ -164,12 +202,9 @@ def parse(source: SourceFile) -> TaskFile:
             features[alias.text.lower()] = face
         elif item.data == "drive":
             amount = next(c for c in item.children if isinstance(c, Tree) and c.data == "amount")
-            digits = [str(t) for t in amount.children if isinstance(t, Token)]
-            value = float(digits[0] + ("." + digits[1] if len(digits) > 1 else ""))
-            if len(digits) > 1:
-                warnings.append(warning("W920",
-                                        f"'{digits[0]},{digits[1]}' read as {value:g} (a decimal comma)",
-                                        node_span(source, amount), hint=f"write {digits[0]}.{digits[1]}"))
+            value, comma = _amount(amount, source)
+            if comma is not None:
+                warnings.append(comma)
             obj, at, unit, tool = toks
             statements.append(Drive(name(obj), name(at), value, name(unit), name(tool),
                                     node_span(source, item)))

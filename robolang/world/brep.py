@@ -138,9 +138,13 @@ def brep(solid: Solid, name: str) -> BRep:
         ts = groups[lab]
         w = areas[ts]
         total = float(w.sum())
-        centre = ((a[ts] + b[ts] + c[ts]) / 3 * w[:, None]).sum(axis=0) / total
+        if total > 0:
+            centre = ((a[ts] + b[ts] + c[ts]) / 3 * w[:, None]).sum(axis=0) / total
+        else:  # only degenerate triangles (no area): their vertices' mean, never 0/0
+            centre = ((a[ts] + b[ts] + c[ts]) / 3).mean(axis=0)
         n = (normals[ts] * w[:, None]).sum(axis=0)
-        n = n / np.linalg.norm(n)
+        length = float(np.linalg.norm(n))
+        n = n / length if length > 0 else n
         faces[lab] = Face(lab, n, centre, total, tuple(ts), tuple(sorted(members[lab] - {lab})))
     face_of = [find(lab) for lab in labels]
     # ---- edges: mesh edges between different faces, collinear runs joined ------------

@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedInput
 
@@ -48,6 +49,14 @@ ALIASES = {"TRASLADAR": "TRANSLATE", "TRASLACION": "TRANSLATE", "ROTAR": "ROTATE
            "ESCALAR": "SCALE", "COMPLEMENTO": "COMPLEMENT", "SOLIDO": "SOLID", "UNIR": "MERGE"}
 MAX_DEPTH = 100
 MM = 1e-3
+#: The largest argument a built-in takes (mm, degrees, a scale factor): a solid lies within 1 km
+#: of the origin. Every number GDP computes must be finite (no overflow to infinity).
+MAX_ARGUMENT = 1e6
+#: The facets of a curved primitive: a whole number from MIN_FACETS to MAX_FACETS.
+MIN_FACETS = 3
+MAX_FACETS = 720
+#: The thinnest a solid may be along an axis (m): 1 µm.
+MIN_EXTENT = 1e-6
 
 
 @functools.cache
@@ -176,7 +185,13 @@ class _Interpreter:
             return float(node)
         kind = node.data
         if kind == "number":
-            return float(str(node.children[0]))
+            text = str(node.children[0])
+            value = float(text)
+            if not math.isfinite(value):
+                shown = text if len(text) <= 20 else f"{text[:12]}… ({len(text)} characters)"
+                raise self.fail("E904", f"the number {shown} is too large", self.span(node),
+                                hint=f"a built-in's arguments are at most {MAX_ARGUMENT:.0f} in size")
+            return value
         if kind == "name":
             tok = node.children[0]
             key = str(tok).lower()
@@ -196,22 +211,33 @@ class _Interpreter:
         args = [self.number(c, env) for c in node.children if isinstance(c, Tree)]
         try:
             if kind == "neg":
-                return -args[0]
+                return self.finite(-args[0], node)
             if kind == "add":
-                return args[0] + args[1]
+                return self.finite(args[0] + args[1], node)
             if kind == "sub":
-                return args[0] - args[1]
+                return self.finite(args[0] - args[1], node)
             if kind == "mul":
-                return args[0] * args[1]
+                return self.finite(args[0] * args[1], node)
             if kind == "div":
-                return args[0] / args[1]
+                return self.finite(args[0] / args[1], node)
             if kind == "pow":
-                return float(args[0] ** args[1])
+                power = args[0] ** args[1]
+                if isinstance(power, complex):  # a negative number to a fractional power
+                    raise self.fail("E904", f"cannot compute this: ({args[0]:g}) ** {args[1]:g} is not "
+                                    "a real number", self.span(node))
+                return self.finite(float(power), node)
         except (ZeroDivisionError, OverflowError) as exc:
             raise self.fail("E904", f"cannot compute this: {exc}", self.span(node)) from None
         if len(args) == 1:  # unary plus
             return args[0]
         raise AssertionError(kind)
+
+    def finite(self, value: float, node: Tree[Token]) -> float:
+        """``value`` when it is finite; an E904 where it was computed otherwise."""
+        if not math.isfinite(value):
+            raise self.fail("E904", "cannot compute this: the result is too large (it overflows)",
+                            self.span(node))
+        return value
 
     def argument(self, node: Tree[Token], env: dict[str, float]) -> float | _SolidArg | _Word:
         if node.data == "solid_ref":
@@ -274,6 +300,18 @@ class _Interpreter:
             return float(arg)
         if isinstance(arg, _Word) and arg.value is not None:
             return arg.value
+        return self._not_a_number(arg, what)
+
+    def bounded(self, arg: Any, what: str, span: Span) -> float:
+        """A built-in's number argument: at most :data:`MAX_ARGUMENT` in size."""
+        value = self.as_number(arg, what)
+        if not abs(value) <= MAX_ARGUMENT:
+            raise self.fail("E904", f"{what} must be at most {MAX_ARGUMENT:.0f} in size, not {value:g}",
+                            getattr(arg, "span", span),
+                            hint="GDP's lengths are millimetres: a solid lies within 1 km of the origin")
+        return value
+
+    def _not_a_number(self, arg: Any, what: str) -> float:
         if isinstance(arg, _Word) and arg.declared:
             raise self.fail("E901", f"'{arg.name}' is declared but has no value ({what} must be a number)",
                             arg.span, arg.hint)
@@ -319,7 +357,7 @@ class _Interpreter:
                             hint="CUBO (CUBOID, CUBE), CYLIND, CONE, SPHERE or WEDGE")
         kind = sd.KINDS[kind_word.name.upper()]
         name = self.as_solid(args[1], "SOLID's second argument", must_exist=False)
-        dims = [self.as_number(a, f"dimension {i + 1}") for i, a in enumerate(args[2:])]
+        dims = [self.bounded(a, f"dimension {i + 1}", span) for i, a in enumerate(args[2:])]
         cube = kind_word.name.upper() == "CUBE" and len(dims) == 1
         counts = {"cuboid": (3, 3), "cylinder": (2, 3), "cone": (2, 4), "sphere": (1, 2), "wedge": (3, 3)}
         lo, hi = (1, 1) if cube else counts[kind]
@@ -341,15 +379,15 @@ class _Interpreter:
             solid = sd.wedge(name, dims[0] * MM, dims[1] * MM, dims[2] * MM)
         self.solids.pop(name, None)
         self.complemented.discard(name)
-        self.solids[name] = solid
+        self.solids[name] = self.sane(solid, name, span)
 
     def facets(self, dims: list[float], index: int, args: list[Any], span: Span) -> int:
         if len(dims) <= index:
             return sd.DEFAULT_FACETS
         n = dims[index]
-        if n != int(n) or n < 3 or n > 720:
-            raise self.fail("E904", f"the number of facets must be a whole number from 3 to 720, not {n:g}",
-                            getattr(args[index + 2], "span", span))
+        if not (MIN_FACETS <= n <= MAX_FACETS and n == int(n)):
+            raise self.fail("E904", f"the number of facets must be a whole number from {MIN_FACETS} to "
+                            f"{MAX_FACETS}, not {n:g}", getattr(args[index + 2], "span", span))
         return int(n)
 
     def b_merge(self, args: list[Any], span: Span) -> None:
@@ -375,6 +413,7 @@ class _Interpreter:
         out = sa.combined(sb, op)
         if out.is_empty:
             raise self.fail("E906", f"the {op} of <<{a}>> and <<{b}>> is empty (they do not overlap)", span)
+        out = self.sane(out, result, span)
         del self.solids[b]
         self.complemented.discard(b)
         self.complemented.discard(a)
@@ -384,21 +423,37 @@ class _Interpreter:
     def b_translate(self, args: list[Any], span: Span) -> None:
         self.arity(args, 4, 4, "TRANSLATE", span)
         a = self.as_solid(args[0], "TRANSLATE's first argument")
-        d = [self.as_number(x, "a displacement") * MM for x in args[1:]]
-        self.solids[a] = self.solids[a].translated(d)
+        d = [self.bounded(x, "a displacement", span) * MM for x in args[1:]]
+        self.solids[a] = self.sane(self.solids[a].translated(d), a, span)
 
     def b_rotate(self, args: list[Any], span: Span) -> None:
         self.arity(args, 3, 3, "ROTATE", span)
         a = self.as_solid(args[0], "ROTATE's first argument")
         axis = self.word(args[1], AXES, "the axis")
-        self.solids[a] = self.solids[a].rotated(axis, self.as_number(args[2], "the angle"))
+        self.solids[a] = self.sane(self.solids[a].rotated(axis, self.bounded(args[2], "the angle", span)), a,
+                                   span)
 
     def b_scale(self, args: list[Any], span: Span) -> None:
         if len(args) not in (2, 4):
             raise self.fail("E903", f"SCALE takes 2 or 4 arguments, not {len(args)}", span, BUILTINS["SCALE"])
         a = self.as_solid(args[0], "SCALE's first argument")
-        s = [self.as_number(x, "a scale factor") for x in args[1:]]
-        self.solids[a] = self.solids[a].scaled(s * 3 if len(s) == 1 else s)
+        s = [self.bounded(x, "a scale factor", span) for x in args[1:]]
+        self.solids[a] = self.sane(self.solids[a].scaled(s * 3 if len(s) == 1 else s), a, span)
+
+    def sane(self, solid: Solid, name: str, span: Span) -> Solid:
+        """``solid`` when its volume, area and bounds are finite and it lies within 1 km of the origin."""
+        lo, hi = solid.bounds()
+        limit = MAX_ARGUMENT * MM
+        if solid.is_empty or not (math.isfinite(solid.volume) and solid.volume > 0
+                                  and math.isfinite(solid.surface_area)):
+            raise self.fail("E906", f"<<{name}>> would have no volume", span)
+        if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))
+                and float(np.max(np.abs(np.concatenate([lo, hi])))) <= limit):
+            raise self.fail("E906", f"<<{name}>> would reach beyond {MAX_ARGUMENT:.0f} mm from the origin",
+                            span)
+        if float(np.min(hi - lo)) < MIN_EXTENT:
+            raise self.fail("E906", f"<<{name}>> would be thinner than {MIN_EXTENT / MM:g} mm", span)
+        return solid
 
     def b_complement(self, args: list[Any], span: Span) -> None:
         self.arity(args, 1, 1, "COMPLEMENT", span)

@@ -6,6 +6,7 @@ polyhedron; it is a well-kept library, so this module only converts units and co
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -39,11 +40,15 @@ def mass_properties(solid: Solid, density: float | None = None, mass: float | No
     verts, tris, _, _ = solid.mesh()
     mesh = trimesh.Trimesh(vertices=verts, faces=tris, process=False)
     volume = float(mesh.volume)
-    if volume <= 0:
+    if not (volume > 0 and math.isfinite(volume)):
         raise ValueError("the solid has no volume")
     rho = float(density) if density is not None else float(mass) / volume  # type: ignore[arg-type]
+    if not (rho > 0 and math.isfinite(rho)):
+        raise ValueError(f"the density must be positive and finite, not {rho:g} kg/m³")
     mesh.density = rho
     props = mesh.mass_properties
     centre: FloatArray = np.asarray(props["center_mass"], dtype=np.float64)
     inertia: FloatArray = np.asarray(props["inertia"], dtype=np.float64)
+    if not (np.all(np.isfinite(centre)) and np.all(np.isfinite(inertia))):
+        raise ValueError("the solid's mass properties are not finite (its mesh is degenerate)")
     return MassProperties(volume, volume * rho, centre, inertia)

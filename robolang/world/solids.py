@@ -36,6 +36,8 @@ KINDS = {
 }
 #: Facets of a curved primitive when the program does not say.
 DEFAULT_FACETS = 24
+#: The largest dimension of a primitive (m): GDP's world reaches 1 km from the origin.
+MAX_LENGTH = 1e3
 
 
 class SolidError(ValueError):
@@ -99,18 +101,22 @@ class Solid:
         return Solid(how(self.manifold), self.primitives, pieces)
 
     def translated(self, d: Sequence[float]) -> Solid:
-        """Moved by ``d`` (m)."""
+        """Moved by ``d`` (m, finite)."""
+        if len(d) != 3 or not all(math.isfinite(v) for v in d):
+            raise SolidError(f"a displacement is 3 finite numbers, not {', '.join(f'{v:g}' for v in d)}")
         return self._moved(lambda m: m.translate(list(map(float, d))))
 
     def rotated(self, axis: str, degrees: float) -> Solid:
         """Turned about the x, y or z axis through the origin."""
+        if not math.isfinite(degrees):
+            raise SolidError(f"an angle must be finite, not {degrees:g}")
         angles = [0.0, 0.0, 0.0]
         angles["xyz".index(axis.lower())] = float(degrees)
         return self._moved(lambda m: m.rotate(angles))
 
     def scaled(self, s: Sequence[float]) -> Solid:
         """Scaled about the origin by (sx, sy, sz) (all positive)."""
-        if any(v <= 0 for v in s):
+        if any(not (v > 0 and math.isfinite(v)) for v in s):
             raise SolidError(f"scale factors must be positive, not {', '.join(f'{v:g}' for v in s)}")
         return self._moved(lambda m: m.scale(list(map(float, s))))
 
@@ -176,6 +182,9 @@ def _positive(name: str, kind: str, **dims: float) -> None:
     for what, v in dims.items():
         if not v > 0 or not math.isfinite(v):
             raise SolidError(f"{name}: the {kind}'s {what} must be positive, not {v * 1000:g} mm")
+        if v > MAX_LENGTH:
+            raise SolidError(f"{name}: the {kind}'s {what} must be at most {MAX_LENGTH * 1000:g} mm, "
+                             f"not {v * 1000:g} mm")
 
 
 def cuboid(name: str, dx: float, dy: float, dz: float) -> Solid:
@@ -198,6 +207,8 @@ def _frustum(name: str, kind: str, length: float, r0: float, r1: float, n: int) 
     """A prism / truncated pyramid with n sides (r1 = 0: a pyramid), the first side at +x."""
     if n < 3:
         raise SolidError(f"{name}: a {kind} needs at least 3 facets, not {n}")
+    if n > 4096:  # the mesh would have millions of triangles
+        raise SolidError(f"{name}: a {kind} has at most 4096 facets, not {n}")
     angles = [2 * math.pi * (k - 0.5) / n for k in range(n)]  # side k faces angle 2πk/n
     bottom = [(r0 * math.cos(a), r0 * math.sin(a), 0.0) for a in angles]
     verts = list(bottom)
@@ -235,16 +246,17 @@ def cone(name: str, length: float, radius: float, top_radius: float = 0.0,
          facets: int = DEFAULT_FACETS) -> Solid:
     """A cone (or, with ``top_radius`` > 0, a truncated cone) of ``facets`` sides."""
     _positive(name, "cone", length=length, radius=radius)
-    if top_radius < 0:
-        raise SolidError(f"{name}: the cone's top radius cannot be negative")
+    if not 0 <= top_radius <= MAX_LENGTH:
+        raise SolidError(f"{name}: the cone's top radius must be from 0 to {MAX_LENGTH * 1000:g} mm, "
+                         f"not {top_radius * 1000:g} mm")
     return _frustum(name, "cone", length, radius, top_radius, facets)
 
 
 def sphere(name: str, radius: float, facets: int = DEFAULT_FACETS) -> Solid:
     """A sphere of ``facets`` segments round, resting on the xy plane (centre at z = radius)."""
     _positive(name, "sphere", radius=radius)
-    if facets < 4:
-        raise SolidError(f"{name}: a sphere needs at least 4 facets, not {facets}")
+    if not 4 <= facets <= 4096:
+        raise SolidError(f"{name}: a sphere needs 4 to 4096 facets, not {facets}")
     rings = max(2, facets // 2)
     verts = [(0.0, 0.0, -radius)]
     for i in range(1, rings):
