@@ -9,6 +9,7 @@ reach exactly to the tool point, so what they hold sits where the program's fram
 
 from __future__ import annotations
 
+import functools
 import math
 import os
 from pathlib import Path
@@ -166,10 +167,32 @@ def block_with_hole_mesh(size: tuple[float, float, float], hole: tuple[float, fl
 
 
 def _cache_folder() -> Path:
+    """Where convex decompositions are kept: the user's private cache, never a shared temp path.
+
+    A file planted at a predictable path in /tmp would become a body's collision shape; where
+    there is no private cache folder, each process decomposes into a folder of its own.
+    """
+    from robolang.resources import private_cache_dir
+
+    private = private_cache_dir()
+    if private is not None:
+        folder = private / "vhacd"
+        try:
+            folder.mkdir(mode=0o700, exist_ok=True)
+            return folder
+        except OSError:
+            pass
+    return _process_folder()
+
+
+@functools.cache
+def _process_folder() -> Path:
+    import atexit
+    import shutil
     import tempfile
 
-    folder = Path(tempfile.gettempdir()) / "robolang-vhacd"
-    folder.mkdir(exist_ok=True)
+    folder = Path(tempfile.mkdtemp(prefix="robolang-vhacd-"))
+    atexit.register(shutil.rmtree, folder, ignore_errors=True)
     return folder
 
 
@@ -206,8 +229,8 @@ def pieces_obj(pieces: list[FloatArray]) -> Path:
 def convex_parts(verts: FloatArray, tris: np.ndarray) -> Path:
     """A V-HACD convex decomposition of a closed mesh, as an .obj PyBullet loads as one compound.
 
-    Cached by the mesh's bytes in the temp folder: V-HACD takes a second or two per part, and a
-    cell is loaded by every run.
+    Cached by the mesh's bytes in the user's cache folder: V-HACD takes a second or two per part,
+    and a cell is loaded by every run.
     """
     key = _key(np.asarray(verts, dtype=np.float64), np.asarray(tris, dtype=np.int64))
     folder = _cache_folder()

@@ -392,7 +392,7 @@ def _cell(data: dict[str, Any], path: Path, place: Place, arm_lines: list[int], 
     arms: dict[str, ArmSpec] = {}
     arm_places = _tables(data, "arm", place, arm_lines, "")
     for a, where in zip(data["arm"], arm_places, strict=True):
-        arm = _arm(_Table("arm", a, where, length, angle))
+        arm = _arm(_Table("arm", a, where, length, angle), path.parent)
         claim(arm.name, "the arm", where, "name")
         claim(arm.hand, "the hand", where, "hand" if "hand" in a else "name")
         arms[arm.name] = arm
@@ -513,15 +513,18 @@ def _colour(t: _Table) -> tuple[float, float, float, float]:
     return c[0], c[1], c[2], c[3] if len(c) == 4 else 1.0
 
 
-def _arm(t: _Table) -> ArmSpec:
+def _arm(t: _Table, folder: Path) -> ArmSpec:
     for key in ("name", "robot"):
         if not t.has(key):
             raise CellError(f"{t.where()}: [[arm]] needs {key!r}")
     unknown_keys(t.data, ARM_KEYS, t.place, "an [[arm]]", CellError)
     name = t.text("name", pattern=NAME, shape="a program name (a letter, then letters, digits, _)").lower()
     t.place = t.place.table(t.place.line, f"arm {name}")
+    model_name = t.text("robot")
+    if model_name.lower().endswith(".toml"):  # a model file: next to the cell, like its meshes
+        model_name = str(_inside(t, "robot", folder, "robot model"))
     try:
-        model = robot(t.text("robot"))
+        model = robot(model_name)
     except RobotModelError as exc:  # the model's own mistake, or its name: at the [[arm]]'s line
         raise CellError(f"{t.where()}: {exc}") from None
     if t.has("base"):  # the cell places the arm; otherwise the model's own base stays

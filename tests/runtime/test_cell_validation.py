@@ -434,3 +434,20 @@ def test_replay_with_a_bad_cell_is_exit_2(tmp_path: Path) -> None:
     (tmp_path / "t.csv").write_text("t_s\n0\n", encoding="utf-8")
     proc = _robolang("replay", "t.csv", "--cell", str(path), cwd=tmp_path)
     assert proc.returncode == 2 and f"{path}:5: arm barm: tool.xyz must be a finite coordinate" in proc.stderr
+
+
+def test_a_robot_model_file_is_found_next_to_the_cell(tmp_path: Path,
+                                                      monkeypatch: pytest.MonkeyPatch) -> None:
+    from robolang.resources import models_dir
+
+    folder, outside = _outside(tmp_path)
+    (folder / "mine.toml").write_text((models_dir() / "puma560.toml").read_text(encoding="utf-8"),
+                                      encoding="utf-8")
+    (outside / "theirs.toml").write_text((models_dir() / "puma560.toml").read_text(encoding="utf-8"),
+                                         encoding="utf-8")
+    monkeypatch.chdir(outside)  # not where the cell is: the cell's folder counts
+    path = _write(folder, ARM.replace('robot = "puma560"', 'robot = "mine.toml"'))
+    assert load_cell_file(path).arms["barm"].robot.dof == 6
+    path = _write(folder, ARM.replace('robot = "puma560"', 'robot = "../outside/theirs.toml"'))
+    with pytest.raises(CellError, match=r"the robot model file .* is outside the cell's folder"):
+        load_cell_file(path)
