@@ -1,9 +1,10 @@
-"""What the AL and AML front ends share: Lark set-up, span conversion, diagnostic collection.
+"""What the AL, AML, GDP and task front ends share: Lark set-up, span conversion, syntax errors.
 
-Each dialect keeps its own grammar, syntax tree and checker; this module holds the few pieces
-that would otherwise be written twice: loading a grammar with case-insensitive keywords, turning
-Lark positions into :class:`~robolang.source.Span`, and a checker base that collects
-diagnostics and hands back an error-typed IR value so that one mistake does not cascade.
+Each language keeps its own grammar and syntax tree; this module holds the few pieces that
+would otherwise be written twice: loading a grammar with case-insensitive keywords, turning
+Lark positions into :class:`~robolang.source.Span`, one diagnostic for a Lark syntax error, and
+the recursion guard of a parse-and-check. It does not depend on the IR: what the AL and AML
+checkers share is in :mod:`robolang.checking`.
 """
 
 from __future__ import annotations
@@ -20,8 +21,7 @@ from lark import Lark, Token, Transformer, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken, VisitError
 from lark.tree import Meta
 
-from robolang.diagnostics import Diagnostic, error, warning
-from robolang.ir import nodes as ir, types as t
+from robolang.diagnostics import Diagnostic, error
 from robolang.resources import grammar_path, private_cache_file
 from robolang.source import SourceFile, Span
 
@@ -113,29 +113,6 @@ class SpanTransformer(Transformer[Token, Any]):
 
     def _tok(self, tok: Token) -> Span:
         return token_span(self.source, tok)
-
-
-class Reporter:
-    """Collects a checker's diagnostics; ``error`` returns a value of the error type."""
-
-    def __init__(self) -> None:
-        self.diagnostics: list[Diagnostic] = []
-
-    def error(
-        self,
-        code: str,
-        message: str,
-        span: Span,
-        hint: str | None = None,
-        notes: tuple[tuple[Span, str], ...] = (),
-    ) -> ir.Const:
-        """Record an error; the returned constant has the error type, which fits anywhere."""
-        self.diagnostics.append(error(code, message, span, hint, notes))
-        return ir.Const(0.0, t.ERROR, "<error>", span)
-
-    def warn(self, code: str, message: str, span: Span, hint: str | None = None) -> None:
-        """Record a warning."""
-        self.diagnostics.append(warning(code, message, span, hint))
 
 
 #: How deep the front ends may recurse (nested blocks, long operator chains). Python's default

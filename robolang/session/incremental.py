@@ -165,7 +165,7 @@ class IncrementalFrontEnd:
     # ---- what the session knows --------------------------------------------------------
     def variables(self) -> list[SessionVariable]:
         """The session's variables in the order they were declared, the cell's frames first."""
-        from robolang.al.check import VarSym
+        from robolang.checking import VarSym
 
         out: list[SessionVariable] = []
         if self.dialect == "al":

@@ -258,7 +258,7 @@ def test_save_writes_only_a_file_of_the_sessions_dialect(session: Session, tmp_p
     session.submit("FRAME a; a ← barm;")
     with pytest.raises(SessionError, match=r"the session is AL: save it to a \.al file"):
         session.save(tmp_path / "notes.txt")
-    with pytest.raises(SessionError, match="a recording is a .rrd file"):
+    with pytest.raises(SessionError, match=r"a recording is a \.rrd file"):
         session.record(tmp_path / "run.al")
     session.save(tmp_path / "s.al")
     session.save(tmp_path / "s.al")  # the REPL's own file may be written again
