@@ -25,6 +25,7 @@ nav:
   - Task-level programming: task-level.md
   - Reproducibility: reproducibility.md
   - Command line: cli.md
+  - Architecture: architecture.md
   - Fuzzing: fuzzing.md
 markdown_extensions:
   - toc:

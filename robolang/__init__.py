@@ -39,11 +39,11 @@ def run_file(path: str | Path, cell: str | None = None, **options: object) -> Ru
 
     ``cell`` is a workcell name or ``.toml`` file (default ``default`` for AL, ``rs1`` for
     AML); ``options`` are :class:`robolang.runtime.executor.RunOptions` fields (``tick_hz``,
-    ``max_sim_time``, ``answers`` …). Raises :class:`robolang.runtime.run.ProgramErrors`
+    ``max_sim_time``, ``answers`` …). Raises :class:`robolang.app.ProgramErrors`
     when the program does not check.
     """
+    from robolang.app.programs import run_file as _run_file
     from robolang.runtime.executor import RunOptions
-    from robolang.runtime.run import run_file as _run_file
 
     return _run_file(path, cell, "kinematic", RunOptions(**options))  # type: ignore[arg-type]
 

@@ -48,9 +48,10 @@ def run_program_text(
     """Check ``text`` (it must be clean of errors) and run it on the kinematic backend."""
     from robolang import aml
     from robolang.al import check_text
+    from robolang.app import DEFAULT_CELLS
     from robolang.diagnostics import render_all
     from robolang.runtime.executor import RunOptions
-    from robolang.runtime.run import DEFAULT_CELLS, execute
+    from robolang.runtime.run import execute
     from robolang.workcell.cell import load_cell
 
     checked = aml.check_text(text, name) if dialect == "aml" else check_text(text, name)

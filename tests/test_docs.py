@@ -255,7 +255,7 @@ def test_gdp_and_task_blocks(page: str, line: int, info: dict[str, str], code: s
         task = parse(SourceFile(f"{page}:{line}", code))
         assert task.world is not None and task.statements
         return
-    from robolang.world.gdp import build
+    from robolang.gdp.gdp import build
 
     want = set(filter(None, info.get("errors", "").split(",")))
     try:

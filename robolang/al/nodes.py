@@ -9,48 +9,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from robolang.checking.nodes import (
+    Empty as Empty,
+    Ident as Ident,
+    Name as Name,
+    Number as Number,
+    String as String,
+)
 from robolang.source import NO_SPAN, Span
 
-
-@dataclass(frozen=True, slots=True)
-class Ident:
-    """A name as written, with its position."""
-
-    name: str
-    span: Span = field(default=NO_SPAN, compare=False, repr=False)
-
-    @property
-    def key(self) -> str:
-        """The case-folded name that scopes compare."""
-        return self.name.lower()
-
-
 # ---- expressions --------------------------------------------------------------------
-
-
-@dataclass(frozen=True, slots=True)
-class Number:
-    """A numeric literal."""
-
-    value: float
-    text: str = ""
-    span: Span = field(default=NO_SPAN, compare=False, repr=False)
-
-
-@dataclass(frozen=True, slots=True)
-class String:
-    """A string literal (the doubled quote already undone)."""
-
-    value: str
-    span: Span = field(default=NO_SPAN, compare=False, repr=False)
-
-
-@dataclass(frozen=True, slots=True)
-class Name:
-    """A reference to a variable, constant, unit or device."""
-
-    name: str
-    span: Span = field(default=NO_SPAN, compare=False, repr=False)
 
 
 @dataclass(frozen=True, slots=True)
@@ -496,13 +464,6 @@ class Included:
 
     path: str
     body: tuple[Stmt, ...]
-    span: Span = field(default=NO_SPAN, compare=False, repr=False)
-
-
-@dataclass(frozen=True, slots=True)
-class Empty:
-    """An empty statement (``;;``)."""
-
     span: Span = field(default=NO_SPAN, compare=False, repr=False)
 
 

@@ -17,6 +17,7 @@ from lark import Lark, Token
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
 from robolang.al.keywords import KEYWORDS
+from robolang.checking.commas import decimal_comma_error
 from robolang.diagnostics import Diagnostic, error
 from robolang.source import SourceFile, Span
 
@@ -236,6 +237,32 @@ def _explain_program(exc: UnexpectedInput, source: SourceFile, parser: Lark) -> 
     before, after = _neighbours(source, parser, tok)
     prev = before[-1] if before else None
     acceptable = set(exc.accepts or exc.expected)
+    special = _misplaced_token(source, tok, prev, after, acceptable, span)
+    if special is not None:
+        return special
+    # A misspelt keyword: the unexpected word is close to a keyword that may stand here
+    # (MOVE barm TOO …), or a statement starts with a word close to a statement keyword (MOEV …).
+    word_hint = _keyword_hint(tok.value, acceptable, 0.75) if tok.type == "NAME" else None
+    if word_hint is None and prev is not None and prev.type == "NAME":
+        start_of_statement = len(before) < 2 or before[-2].type in _STATEMENT_BOUNDARY
+        hint = _keyword_hint(prev.value, _STATEMENT_STARTS, 0.75) if start_of_statement else None
+        if hint is not None:
+            where = _point(source, prev.line or 1, prev.column or 1, len(prev.value))
+            return error("E131", f"{prev.value!r} is not a keyword of AL", where, hint=hint)
+    label = _label(exc, parser, tok, after, acceptable, word_hint)
+    if label is not None:
+        message, hint, _ = CATALOGUE[label]
+        return error(label, message, span, hint=word_hint or hint)
+    expected = sorted({_readable(t) for t in acceptable if t not in ("CONT_SEMI", "SEMI_DO")})
+    found = "end of the file" if at_end else repr(tok.value)
+    if len(expected) > 6:
+        return error("E100", f"unexpected {found} here", span, hint=word_hint)
+    return error("E100", f"unexpected {found}; expected {', '.join(expected)}", span, hint=word_hint)
+
+
+def _misplaced_token(source: SourceFile, tok: Token, prev: Token | None, after: Token | None,
+                     acceptable: set[str], span: Span) -> Diagnostic | None:
+    """A decimal comma, a ';' read as a continuation, or a reserved word used as a name."""
     if tok.type == "COMMA" and (comma := _decimal_comma(source, tok.start_pos)) is not None:
         return comma
     if tok.type == "CONT_SEMI":  # OPEN bhand; WITH … — the ';' was read as a continuation
@@ -254,17 +281,12 @@ def _explain_program(exc: UnexpectedInput, source: SourceFile, parser: Lark) -> 
         return _reserved(tok, span)
     if tok.type == "ASSIGN" and prev is not None and prev.type in KEYWORDS:  # begin ← 1
         return _reserved(prev, _point(source, prev.line or 1, prev.column or 1, len(prev.value)))
-    # A misspelt keyword: the unexpected word is close to a keyword that may stand here
-    # (MOVE barm TOO …), or a statement starts with a word close to a statement keyword (MOEV …).
-    word_hint = None
-    if tok.type == "NAME":
-        word_hint = _keyword_hint(tok.value, acceptable, 0.75)
-    if word_hint is None and prev is not None and prev.type == "NAME":
-        start_of_statement = len(before) < 2 or before[-2].type in _STATEMENT_BOUNDARY
-        hint = _keyword_hint(prev.value, _STATEMENT_STARTS, 0.75) if start_of_statement else None
-        if hint is not None:
-            where = _point(source, prev.line or 1, prev.column or 1, len(prev.value))
-            return error("E131", f"{prev.value!r} is not a keyword of AL", where, hint=hint)
+    return None
+
+
+def _label(exc: UnexpectedToken, parser: Lark, tok: Token, after: Token | None, acceptable: set[str],
+           word_hint: str | None) -> str | None:
+    """The catalogue's code for this error (its examples, then the rules below), or None."""
     label, exact = _match_catalogue(exc, parser)
     if not exact or label in _REFINE:
         refined = _refine(exc, acceptable)
@@ -272,11 +294,9 @@ def _explain_program(exc: UnexpectedInput, source: SourceFile, parser: Lark) -> 
             label = refined
         elif label in _REFINE:
             label = None  # the example was about another statement's missing keyword
-    if label is None and at_end:
-        for closer, code in (("END", "E115"), ("COEND", "E125"), ("UNTIL", "E126")):
-            if closer in acceptable:
-                label = code
-                break
+    if label is None and tok.type == "$END":
+        label = next((code for closer, code in (("END", "E115"), ("COEND", "E125"), ("UNTIL", "E126"))
+                      if closer in acceptable), None)
     starts_statement = tok.type in _STATEMENT_STARTS or (
         tok.type == "NAME" and after is not None and after.type in ("ASSIGN", "LPAR", "LSQB", "COLON")
     )
@@ -284,14 +304,7 @@ def _explain_program(exc: UnexpectedInput, source: SourceFile, parser: Lark) -> 
         label = "E110"
     if label is None and {"NAME", "NUMBER", "LPAR"} <= acceptable and not {"SEMICOLON", "$END"} & acceptable:
         label = "E117"  # an operand was expected: OPEN bhand TO <end of file>
-    if label is not None:
-        message, hint, _ = CATALOGUE[label]
-        return error(label, message, span, hint=word_hint or hint)
-    expected = sorted({_readable(t) for t in acceptable if t not in ("CONT_SEMI", "SEMI_DO")})
-    found = "end of the file" if at_end else repr(tok.value)
-    if len(expected) > 6:
-        return error("E100", f"unexpected {found} here", span, hint=word_hint)
-    return error("E100", f"unexpected {found}; expected {', '.join(expected)}", span, hint=word_hint)
+    return label
 
 
 # Tokens after which a word stands where a name is expected, and tokens that follow a name.
@@ -379,18 +392,6 @@ def _decimal_comma(source: SourceFile, pos: int | None) -> Diagnostic | None:
         return None
     return decimal_comma_error(
         source.name, *_line_col(source, before.start(1)), before.group(1), after.group(1)
-    )
-
-
-def decimal_comma_error(file: str, line: int, column: int, whole: str, fraction: str) -> Diagnostic:
-    """E102 for ``whole,fraction`` written at ``line:column`` (also used by the checker)."""
-    written = f"{whole},{fraction}"
-    span = Span(file, line, column, line, column + len(written))
-    return error(
-        "E102",
-        f"'{written}' is not a number: decimals are written with a point",
-        span,
-        hint=f"write {whole}.{fraction}",
     )
 
 

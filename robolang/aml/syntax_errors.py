@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from lark import Lark
+from lark import Lark, Token
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
 from robolang.diagnostics import Diagnostic, error
@@ -38,30 +38,47 @@ def _point(source: SourceFile, line: int | None, column: int | None, length: int
 
 def explain(exc: UnexpectedInput, source: SourceFile, parser: Lark) -> Diagnostic:
     """One Diagnostic for a Lark syntax error in an AML file."""
-    from robolang.aml.parser import KEYWORDS
-
     if isinstance(exc, UnexpectedCharacters):
-        pos = exc.pos_in_stream or 0
-        ch = source.text[pos] if pos < len(source.text) else "?"
-        span = _point(source, exc.line, exc.column)
-        if ch == '"':
-            return error("E103", "AML strings use single quotes", span, hint="write 'text'")
-        if ch == "'":
-            return error(
-                "E105",
-                "a string that is never closed",
-                span,
-                hint="a string ends with ' on the same line; write '' for a quote inside it",
-            )
-        if ch in "{}":
-            return error("E103", f"unexpected character {ch!r}", span, hint="AML comments start with --")
-        return error("E103", f"unexpected character {ch!r}", span)
+        return _bad_character(exc, source)
     if not isinstance(exc, UnexpectedToken):
         return error("E100", "unexpected end of the file", source.end_span())
     tok = exc.token
     at_end = tok.type == "$END"
     span = source.end_span() if at_end else _point(source, tok.line, tok.column, len(tok.value))
     acceptable = set(exc.accepts or exc.expected)
+    known = _known_mistake(tok, acceptable, span)
+    if known is not None:
+        return known
+    expected = sorted({_READABLE.get(t, t) for t in acceptable})
+    found = "end of the file" if at_end else repr(tok.value)
+    if len(expected) > 6:
+        return error("E100", f"unexpected {found} here", span)
+    return error("E100", f"unexpected {found}; expected {', '.join(expected)}", span)
+
+
+def _bad_character(exc: UnexpectedCharacters, source: SourceFile) -> Diagnostic:
+    pos = exc.pos_in_stream or 0
+    ch = source.text[pos] if pos < len(source.text) else "?"
+    span = _point(source, exc.line, exc.column)
+    if ch == '"':
+        return error("E103", "AML strings use single quotes", span, hint="write 'text'")
+    if ch == "'":
+        return error(
+            "E105",
+            "a string that is never closed",
+            span,
+            hint="a string ends with ' on the same line; write '' for a quote inside it",
+        )
+    if ch in "{}":
+        return error("E103", f"unexpected character {ch!r}", span, hint="AML comments start with --")
+    return error("E103", f"unexpected character {ch!r}", span)
+
+
+def _known_mistake(tok: Token, acceptable: set[str], span: Span) -> Diagnostic | None:
+    """The catalogued mistake an unexpected token shows (in the order they are tried), or None."""
+    from robolang.aml.parser import KEYWORDS
+
+    at_end = tok.type == "$END"
     if tok.type == "IF" and {"NAME", "NUMBER"} <= acceptable:
         return error(
             "E137",
@@ -99,8 +116,4 @@ def explain(exc: UnexpectedInput, source: SourceFile, parser: Lark) -> Diagnosti
         return error("E116", "missing ')'", span, hint="close every '(' you open")
     if {"NAME", "NUMBER"} <= acceptable:
         return error("E117", "an expression is missing here", span)
-    expected = sorted({_READABLE.get(t, t) for t in acceptable})
-    found = "end of the file" if at_end else repr(tok.value)
-    if len(expected) > 6:
-        return error("E100", f"unexpected {found} here", span)
-    return error("E100", f"unexpected {found}; expected {', '.join(expected)}", span)
+    return None

@@ -26,7 +26,6 @@ from pathlib import Path
 
 import numpy as np
 
-from robolang.backends import thread as thread_model
 from robolang.backends.bullet_model import (
     FINGER_JOINTS,
     SENSOR_JOINT,
@@ -38,6 +37,7 @@ from robolang.backends.bullet_model import (
 from robolang.backends.quiet import quiet_stdout
 from robolang.spatial.rotation import quaternion_xyzw
 from robolang.spatial.types import FloatArray
+from robolang.workcell import thread as thread_model
 from robolang.workcell.cell import ArmSpec, Body, Cell, CellError
 
 with quiet_stdout():  # pybullet's import leaves a C-level banner that would reach stdout/stderr
@@ -301,7 +301,7 @@ class BulletBackend:
             arm.after_step()
 
     def _thread_torques(self) -> None:
-        """Each threaded hole's torque on the bolt in it (see robolang.backends.thread)."""
+        """Each threaded hole's torque on the bolt in it (see robolang.workcell.thread)."""
         c = self.client
         poses = self.object_poses()
         holder = {arm.grasp[1]: arm for arm in self.arms.values() if arm.grasp is not None}

@@ -238,7 +238,7 @@ def convex_parts(verts: FloatArray, tris: np.ndarray) -> Path:
     if out.is_file():
         return out
     source = folder / f"{key}.in.obj"
-    from robolang.world.solids import obj_text
+    from robolang.gdp.solids import obj_text
 
     source.write_text(obj_text(verts, tris), encoding="utf-8")
     log = folder / f"{key}.log"

@@ -5,9 +5,9 @@ from __future__ import annotations
 import itertools
 from collections.abc import Sequence
 
-from robolang.al.nodes import Number
-from robolang.al.syntax_errors import decimal_comma_error
-from robolang.diagnostics import Diagnostic
+from robolang.checking.nodes import Number
+from robolang.diagnostics import Diagnostic, error
+from robolang.source import Span
 
 
 def _leaf(expr: object, side: str) -> object:
@@ -34,3 +34,15 @@ def first_decimal_comma(items: Sequence[object]) -> Diagnostic | None:
         if comma is not None:
             return comma
     return None
+
+
+def decimal_comma_error(file: str, line: int, column: int, whole: str, fraction: str) -> Diagnostic:
+    """E102 for ``whole,fraction`` written at ``line:column`` (also used by the checker)."""
+    written = f"{whole},{fraction}"
+    span = Span(file, line, column, line, column + len(written))
+    return error(
+        "E102",
+        f"'{written}' is not a number: decimals are written with a point",
+        span,
+        hint=f"write {whole}.{fraction}",
+    )

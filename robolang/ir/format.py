@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from typing import Any
 
 from robolang.ir import nodes as ir
 from robolang.source import Span
@@ -61,85 +62,10 @@ class _Printer:
         self.body(m.action, depth + 1)
 
     def stmt(self, s: ir.Stmt, depth: int) -> None:
-        if isinstance(s, ir.Declare):
-            bounds = ""
-            if s.bounds:
-                bounds = "[" + ", ".join(f"{expr_text(a)}:{expr_text(b)}" for a, b in s.bounds) + "]"
-            self.line(depth, f"declare {s.var.name}#{s.var.uid}{bounds}: {s.var.type}", s.span)
-        elif isinstance(s, ir.Assign):
-            target = expr_text(s.target)
-            self.line(depth, f"assign {target}: {s.target.type} ← {expr_text(s.value)}", s.span)
-        elif isinstance(s, ir.Block):
-            self.line(depth, "block" + (f' "{s.name}"' if s.name else ""), s.span)
-            self.body(s.body, depth + 1)
-        elif isinstance(s, ir.If):
-            self.line(depth, f"if {expr_text(s.condition)}", s.span)
-            self.line(depth + 1, "then")
-            self.body(s.then, depth + 2)
-            if s.else_:
-                self.line(depth + 1, "else")
-                self.body(s.else_, depth + 2)
-        elif isinstance(s, ir.While):
-            self.line(depth, f"while {expr_text(s.condition)}", s.span)
-            self.body(s.body, depth + 1)
-        elif isinstance(s, ir.DoUntil):
-            self.line(depth, "do", s.span)
-            self.body(s.body, depth + 1)
-            self.line(depth, f"until {expr_text(s.condition)}")
-        elif isinstance(s, ir.For):
-            self.line(
-                depth,
-                f"for {s.var.name} ← {expr_text(s.start)} step {expr_text(s.step)} until "
-                f"{expr_text(s.until)}",
-                s.span,
-            )
-            self.body(s.body, depth + 1)
-        elif isinstance(s, ir.Case):
-            self.line(depth, f"case {expr_text(s.selector)}", s.span)
-            for arm in s.arms:
-                self.line(depth + 1, "[" + ", ".join(map(str, arm.labels)) + "]")
-                self.body(arm.body, depth + 2)
-        elif isinstance(s, ir.Cobegin):
-            self.line(depth, "cobegin", s.span)
-            for i, branch in enumerate(s.branches, 1):
-                self.line(depth + 1, f"branch {i}")
-                self.body(branch, depth + 2)
-        elif isinstance(s, ir.MoveStmt):
-            self.move(s.move, depth)
-        elif isinstance(s, ir.Hand):
-            width = f" to {expr_text(s.width)}" if s.width is not None else ""
-            guards = "".join(f" (stop when {expr_text(g)} trips)" for g in s.guards)
-            self.line(depth, f"{s.op} {s.hand.name}{width}{guards}", s.span)
-        elif isinstance(s, ir.Center):
-            self.line(depth, f"center {s.arm.name}", s.span)
-        elif isinstance(s, ir.Stop):
-            self.line(depth, "stop" + (f" {s.arm.name}" if s.arm else ""), s.span)
-        elif isinstance(s, ir.Affix):
-            at = f" at {expr_text(s.at)}" if s.at is not None else ""
-            mode = "rigidly" if s.rigid else "nonrigidly"
-            self.line(depth, f"affix {expr_text(s.child)} to {expr_text(s.parent)}{at} {mode}", s.span)
-        elif isinstance(s, ir.Unfix):
-            self.line(depth, f"unfix {expr_text(s.child)} from {expr_text(s.parent)}", s.span)
-        elif isinstance(s, ir.ArmMonitor):
-            self.monitor(s.monitor, depth, "")
-        elif isinstance(s, ir.Enable | ir.Disable):
-            word = "enable" if isinstance(s, ir.Enable) else "disable"
-            self.line(depth, f"{word} {s.label} (#{s.monitor})", s.span)
-        elif isinstance(s, ir.Signal | ir.Wait | ir.Pause):
-            word = type(s).__name__.lower()
-            value = s.duration if isinstance(s, ir.Pause) else s.event
-            self.line(depth, f"{word} {expr_text(value)}", s.span)
-        elif isinstance(s, ir.Abort | ir.Print | ir.Prompt):
-            word = type(s).__name__.lower()
-            self.line(depth, f"{word}({', '.join(expr_text(i) for i in s.items)})", s.span)
-        elif isinstance(s, ir.CallProc):
-            self.line(depth, f"call {s.name}#{s.proc}({', '.join(expr_text(a) for a in s.args)})", s.span)
-        elif isinstance(s, ir.Effect):
-            self.line(depth, f"{s.fn}({', '.join(expr_text(a) for a in s.args)})", s.span)
-        elif isinstance(s, ir.Return):
-            self.line(depth, "return" + (f" {expr_text(s.value)}" if s.value is not None else ""), s.span)
-        else:
+        printer = STATEMENTS.get(type(s))
+        if printer is None:
             raise AssertionError(f"unknown IR statement {s!r}")
+        printer(self, s, depth)
 
     def move(self, m: ir.Move, depth: int) -> None:
         self.line(depth, f"move {expr_text(m.subject)}", m.span)
@@ -162,33 +88,189 @@ class _Printer:
         for word, dep in (("departure", m.departure), ("approach", m.approach)):
             if dep is not None:
                 self.line(d, f"{word} {dep.kind} {expr_text(dep.value)}")
-        if m.directly:
-            self.line(d, "directly")
-        if m.duration is not None:
-            self.line(d, f"duration {m.duration.relation.replace('_', ' ')} {expr_text(m.duration.value)}")
-        if m.speed_factor is not None:
-            self.line(d, f"speed_factor {expr_text(m.speed_factor)}")
-        if m.force_frame is not None:
-            self.line(d, f"force_frame {expr_text(m.force_frame)} in {m.force_frame_mode}")
-        for f in m.forces:
-            self.line(d, f"{f.kind}({expr_text(f.axis)}) = {expr_text(f.value)}")
-        if m.stiffness:
-            self.line(d, "stiffness " + ", ".join(expr_text(k) for k in m.stiffness))
-        if m.config:
-            self.line(d, "config " + ", ".join(m.config))
-        if m.path != "joint":
-            self.line(d, f"path {m.path}")
-        if m.profile is not None:
-            p = m.profile
-            self.line(
-                d,
-                f"profile speed {expr_text(p.speed)} accel {expr_text(p.acceleration)} "
-                f"decel {expr_text(p.deceleration)}",
-            )
+        for text in _move_clauses(m):
+            self.line(d, text)
         for g in m.guards:
             self.line(d, f"stop when {expr_text(g)} trips")
         for mon in m.monitors:
             self.monitor(mon, d, "")
+
+
+def _move_clauses(m: ir.Move) -> list[str]:
+    """A MOVE's clauses after its via points and approach/departure, one line each."""
+    out = ["directly"] if m.directly else []
+    if m.duration is not None:
+        out.append(f"duration {m.duration.relation.replace('_', ' ')} {expr_text(m.duration.value)}")
+    if m.speed_factor is not None:
+        out.append(f"speed_factor {expr_text(m.speed_factor)}")
+    if m.force_frame is not None:
+        out.append(f"force_frame {expr_text(m.force_frame)} in {m.force_frame_mode}")
+    out.extend(f"{f.kind}({expr_text(f.axis)}) = {expr_text(f.value)}" for f in m.forces)
+    if m.stiffness:
+        out.append("stiffness " + ", ".join(expr_text(k) for k in m.stiffness))
+    if m.config:
+        out.append("config " + ", ".join(m.config))
+    if m.path != "joint":
+        out.append(f"path {m.path}")
+    if m.profile is not None:
+        p = m.profile
+        out.append(f"profile speed {expr_text(p.speed)} accel {expr_text(p.acceleration)} "
+                   f"decel {expr_text(p.deceleration)}")
+    return out
+
+
+_Print = Callable[[_Printer, Any, int], None]
+#: How each IR statement class is printed (a test checks every class of ``ir.Stmt`` is here).
+STATEMENTS: dict[type, _Print] = {}
+
+
+def _prints(*classes: type) -> Callable[[_Print], _Print]:
+    def register(fn: _Print) -> _Print:
+        for cls in classes:
+            STATEMENTS[cls] = fn
+        return fn
+
+    return register
+
+
+def _args(items: Sequence[ir.Expr]) -> str:
+    return ", ".join(expr_text(a) for a in items)
+
+
+@_prints(ir.Declare)
+def _declare(p: _Printer, s: ir.Declare, depth: int) -> None:
+    bounds = ""
+    if s.bounds:
+        bounds = "[" + ", ".join(f"{expr_text(a)}:{expr_text(b)}" for a, b in s.bounds) + "]"
+    p.line(depth, f"declare {s.var.name}#{s.var.uid}{bounds}: {s.var.type}", s.span)
+
+
+@_prints(ir.Assign)
+def _assign(p: _Printer, s: ir.Assign, depth: int) -> None:
+    p.line(depth, f"assign {expr_text(s.target)}: {s.target.type} ← {expr_text(s.value)}", s.span)
+
+
+@_prints(ir.Block)
+def _block(p: _Printer, s: ir.Block, depth: int) -> None:
+    p.line(depth, "block" + (f' "{s.name}"' if s.name else ""), s.span)
+    p.body(s.body, depth + 1)
+
+
+@_prints(ir.If)
+def _if(p: _Printer, s: ir.If, depth: int) -> None:
+    p.line(depth, f"if {expr_text(s.condition)}", s.span)
+    p.line(depth + 1, "then")
+    p.body(s.then, depth + 2)
+    if s.else_:
+        p.line(depth + 1, "else")
+        p.body(s.else_, depth + 2)
+
+
+@_prints(ir.While)
+def _while(p: _Printer, s: ir.While, depth: int) -> None:
+    p.line(depth, f"while {expr_text(s.condition)}", s.span)
+    p.body(s.body, depth + 1)
+
+
+@_prints(ir.DoUntil)
+def _do_until(p: _Printer, s: ir.DoUntil, depth: int) -> None:
+    p.line(depth, "do", s.span)
+    p.body(s.body, depth + 1)
+    p.line(depth, f"until {expr_text(s.condition)}")
+
+
+@_prints(ir.For)
+def _for(p: _Printer, s: ir.For, depth: int) -> None:
+    p.line(depth, f"for {s.var.name} ← {expr_text(s.start)} step {expr_text(s.step)} until "
+           f"{expr_text(s.until)}", s.span)
+    p.body(s.body, depth + 1)
+
+
+@_prints(ir.Case)
+def _case(p: _Printer, s: ir.Case, depth: int) -> None:
+    p.line(depth, f"case {expr_text(s.selector)}", s.span)
+    for arm in s.arms:
+        p.line(depth + 1, "[" + ", ".join(map(str, arm.labels)) + "]")
+        p.body(arm.body, depth + 2)
+
+
+@_prints(ir.Cobegin)
+def _cobegin(p: _Printer, s: ir.Cobegin, depth: int) -> None:
+    p.line(depth, "cobegin", s.span)
+    for i, branch in enumerate(s.branches, 1):
+        p.line(depth + 1, f"branch {i}")
+        p.body(branch, depth + 2)
+
+
+@_prints(ir.MoveStmt)
+def _move(p: _Printer, s: ir.MoveStmt, depth: int) -> None:
+    p.move(s.move, depth)
+
+
+@_prints(ir.Hand)
+def _hand(p: _Printer, s: ir.Hand, depth: int) -> None:
+    width = f" to {expr_text(s.width)}" if s.width is not None else ""
+    guards = "".join(f" (stop when {expr_text(g)} trips)" for g in s.guards)
+    p.line(depth, f"{s.op} {s.hand.name}{width}{guards}", s.span)
+
+
+@_prints(ir.Center)
+def _center(p: _Printer, s: ir.Center, depth: int) -> None:
+    p.line(depth, f"center {s.arm.name}", s.span)
+
+
+@_prints(ir.Stop)
+def _stop(p: _Printer, s: ir.Stop, depth: int) -> None:
+    p.line(depth, "stop" + (f" {s.arm.name}" if s.arm else ""), s.span)
+
+
+@_prints(ir.Affix)
+def _affix(p: _Printer, s: ir.Affix, depth: int) -> None:
+    at = f" at {expr_text(s.at)}" if s.at is not None else ""
+    mode = "rigidly" if s.rigid else "nonrigidly"
+    p.line(depth, f"affix {expr_text(s.child)} to {expr_text(s.parent)}{at} {mode}", s.span)
+
+
+@_prints(ir.Unfix)
+def _unfix(p: _Printer, s: ir.Unfix, depth: int) -> None:
+    p.line(depth, f"unfix {expr_text(s.child)} from {expr_text(s.parent)}", s.span)
+
+
+@_prints(ir.ArmMonitor)
+def _arm_monitor(p: _Printer, s: ir.ArmMonitor, depth: int) -> None:
+    p.monitor(s.monitor, depth, "")
+
+
+@_prints(ir.Enable, ir.Disable)
+def _enable(p: _Printer, s: ir.Enable | ir.Disable, depth: int) -> None:
+    word = "enable" if isinstance(s, ir.Enable) else "disable"
+    p.line(depth, f"{word} {s.label} (#{s.monitor})", s.span)
+
+
+@_prints(ir.Signal, ir.Wait, ir.Pause)
+def _event(p: _Printer, s: ir.Signal | ir.Wait | ir.Pause, depth: int) -> None:
+    value = s.duration if isinstance(s, ir.Pause) else s.event
+    p.line(depth, f"{type(s).__name__.lower()} {expr_text(value)}", s.span)
+
+
+@_prints(ir.Abort, ir.Print, ir.Prompt)
+def _output(p: _Printer, s: ir.Abort | ir.Print | ir.Prompt, depth: int) -> None:
+    p.line(depth, f"{type(s).__name__.lower()}({_args(s.items)})", s.span)
+
+
+@_prints(ir.CallProc)
+def _call(p: _Printer, s: ir.CallProc, depth: int) -> None:
+    p.line(depth, f"call {s.name}#{s.proc}({_args(s.args)})", s.span)
+
+
+@_prints(ir.Effect)
+def _effect(p: _Printer, s: ir.Effect, depth: int) -> None:
+    p.line(depth, f"{s.fn}({_args(s.args)})", s.span)
+
+
+@_prints(ir.Return)
+def _return(p: _Printer, s: ir.Return, depth: int) -> None:
+    p.line(depth, "return" + (f" {expr_text(s.value)}" if s.value is not None else ""), s.span)
 
 
 def format_program(program: ir.Program) -> str:

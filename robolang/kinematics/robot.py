@@ -10,8 +10,6 @@ from __future__ import annotations
 
 import difflib
 import math
-import re
-import tomllib
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field, replace
 from functools import cache
@@ -28,6 +26,19 @@ from robolang.spatial.homogeneous import homogeneous
 from robolang.spatial.rotation import rot_axis
 from robolang.spatial.types import FloatArray
 from robolang.spatial.validate import require_rigid_transform
+from robolang.tomlfile import (
+    ANGLE,
+    COORDINATE,
+    Place,
+    Range,
+    checked,
+    header_line,
+    number_list,
+    read_toml,
+    table_lines,
+    text_value,
+    unknown_keys,
+)
 
 Matrix4 = tuple[tuple[float, float, float, float], ...]
 _IDENTITY: Matrix4 = ((1.0, 0.0, 0.0, 0.0), (0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 1.0, 0.0),
@@ -295,161 +306,9 @@ def robot(name: str) -> Robot:
     return _load_shipped(key)
 
 
-# ---- validating TOML files (robot models here, workcells in robolang.workcell.cell) --------
-
-
-@dataclass(frozen=True)
-class Range:
-    """The values a number of a model or cell file may take, in SI (after the file's unit).
-
-    ``low`` … ``high``, ``low`` itself excluded when ``open_low`` (a positive quantity); NaN and
-    ±inf never pass. ``text`` is how messages say it ("a size from 0.1 mm to 1 km").
-    """
-
-    low: float
-    high: float
-    text: str
-    open_low: bool = False
-
-    def admits(self, value: float) -> bool:
-        """True when ``value`` (SI) is finite and within the range."""
-        if not math.isfinite(value):
-            return False
-        return (value > self.low if self.open_low else value >= self.low) and value <= self.high
-
-
-#: Lengths and angles of model and cell files (SI). Positions of a workcell lie within 1 km of
-#: the station origin, sizes from 0.1 mm to 1 km, angles within ten turns either way.
-MAX_COORDINATE = 1000.0
-MIN_SIZE = 1e-4
-MAX_ANGLE = 20 * math.pi
-COORDINATE = Range(-MAX_COORDINATE, MAX_COORDINATE, "a finite coordinate within ±1000 m")
-SIZE = Range(MIN_SIZE, MAX_COORDINATE, "a size from 0.1 mm to 1000 m")
-ANGLE = Range(-MAX_ANGLE, MAX_ANGLE, "a finite angle within ±3600°")
+#: The ranges of a model file's rates and masses (SI); lengths and angles: robolang.tomlfile.
 RATE = Range(1e-6, 1e6, "a rate from 1e-6 to 1e6 in SI units (rad or m per second, per s², per s³)")
 LINK_MASS = Range(1e-6, 1e4, "a mass from 1e-6 to 10000 kg")
-
-_HEADER = re.compile(r"^[ \t]*\[\[?[ \t]*[A-Za-z0-9_.\"' -]+?[ \t]*\]\]?[ \t]*(#.*)?$")
-
-
-@dataclass(frozen=True)
-class Place:
-    """A table of a TOML file, for messages: ``file:line: label: …`` with the key's own line.
-
-    ``line`` is the table's header line (0: the file's top level); :meth:`at` finds the line
-    where a key of the table is written, so a message points at the offending value.
-    """
-
-    file: str
-    lines: tuple[str, ...] = ()
-    line: int = 0
-    label: str = ""
-    by_key: bool = True  # False: every message names the table's line (a robot's [[joint]])
-
-    def key_line(self, key: str | None) -> int:
-        """The line of ``key = …`` inside this table (the table's own line when not found)."""
-        if key and self.by_key:
-            first = re.escape(key.split(".")[0])
-            pattern = re.compile(rf"^[ \t]*(?:{first}|\"{first}\"|'{first}')[ \t]*[=.]")
-            for n in range(self.line + 1, len(self.lines) + 1):
-                text = self.lines[n - 1]
-                if _HEADER.match(text):  # the next table: the key is not written here
-                    break
-                if pattern.match(text):
-                    return n
-            if self.line == 0:  # a key of the top level may be a table of its own: [key], [[key]]
-                table = re.compile(rf"^[ \t]*\[\[?[ \t]*{first}[ \t]*[\].]")
-                return next((n for n, text in enumerate(self.lines, 1) if table.match(text)), 0)
-        return self.line
-
-    def at(self, key: str | None = None) -> str:
-        """``file:line[: label]`` for a key of the table (or the table itself)."""
-        n = self.key_line(key)
-        head = f"{self.file}:{n}" if n else self.file
-        return f"{head}: {self.label}" if self.label else head
-
-    def table(self, line: int, label: str = "", by_key: bool = True) -> Place:
-        """Another table of the same file."""
-        return Place(self.file, self.lines, line, label, by_key)
-
-    def __str__(self) -> str:
-        return self.at()
-
-
-def table_lines(text: str, header: str) -> list[int]:
-    """The lines of the ``[[header]]`` tables of a TOML text, in order."""
-    pattern = re.compile(rf"^[ \t]*\[\[[ \t]*{re.escape(header)}[ \t]*\]\]", re.MULTILINE)
-    return [text.count("\n", 0, m.start()) + 1 for m in pattern.finditer(text)]
-
-
-def checked(value: object, where: str, what: str, rng: Range, scale: float = 1.0, unit: str = "",
-            error: type[ValueError] | None = None) -> float:
-    """``value`` × ``scale`` (SI) when it is a number within ``rng``; else the file's error.
-
-    The message names the value as written, in the file's unit: ``f.toml:7: head.diameter
-    must be a size from 0.1 mm to 1000 m, got -1 in``.
-    """
-    err = error or RobotModelError
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        raise err(f"{where}: {what} must be a number, got {value!r}")
-    try:
-        si = float(value) * scale
-    except OverflowError:  # an integer too large for a float
-        si = math.inf
-    if not rng.admits(si):
-        shown = repr(value)
-        if len(shown) > 24:  # a 400-digit integer
-            shown = f"{shown[:8]}…({len(shown)} digits)"
-        raise err(f"{where}: {what} must be {rng.text}, got {shown}{' ' + unit if unit else ''}")
-    return si
-
-
-def text_value(value: object, where: str, what: str, error: type[ValueError] | None = None,
-               pattern: str | None = None, shape: str = "") -> str:
-    """A string value of a file (optionally matching ``pattern``, described by ``shape``)."""
-    err = error or RobotModelError
-    if not isinstance(value, str):
-        raise err(f"{where}: {what} must be a string, got {value!r}")
-    if pattern is not None and not re.fullmatch(pattern, value):
-        raise err(f"{where}: {what} {value!r} is not {shape}")
-    return value
-
-
-def unknown_keys(table: Mapping[str, Any], known: Iterable[str], place: Place, what: str,
-                 error: type[ValueError] | None = None) -> None:
-    """Refuse a key the table does not have (a typo would otherwise be ignored)."""
-    err = error or RobotModelError
-    allowed = list(known)
-    for key in table:
-        if key not in allowed:
-            close = difflib.get_close_matches(str(key), allowed, n=1, cutoff=0.6)
-            hint = f" (did you mean {close[0]!r}?)" if close else f" (known: {', '.join(allowed)})"
-            raise err(f"{place.at(str(key))}: {what} has no key {key!r}{hint}")
-
-
-def read_toml(path: Path, what: str, error: type[ValueError]) -> tuple[str, dict[str, Any]]:
-    """The text and data of a TOML file; unreadable, non-UTF-8 or invalid files are ``error``."""
-    try:
-        raw = path.read_bytes()
-    except FileNotFoundError:
-        raise error(f"{path}: no such {what}") from None
-    except IsADirectoryError:
-        raise error(f"{path}: cannot read the {what}: it is a folder") from None
-    except OSError as exc:
-        raise error(f"{path}: cannot read the {what}: {exc.strerror or exc}") from None
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        bad = raw.count(b"\n", 0, exc.start) + 1
-        reason = f"{exc.reason} at byte {exc.start}"
-        raise error(f"{path}:{bad}: the {what} is not UTF-8 text ({reason})") from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        line = getattr(exc, "lineno", None)
-        where = f"{path}:{line}" if line else str(path)
-        raise error(f"{where}: invalid TOML: {getattr(exc, 'msg', exc)}") from None
-    return text, data
 
 
 def load_robot_file(path: Path) -> Robot:
@@ -472,7 +331,7 @@ def file_units(data: Mapping[str, Any], place: Place,
     """The file's ``length_unit`` and ``angle_unit`` (m and rad when left out)."""
     out = []
     for key, default, dim in (("length_unit", "m", units.LENGTH), ("angle_unit", "rad", units.ANGLE)):
-        name = text_value(data.get(key, default), place.at(key), key, error)
+        name = text_value(data.get(key, default), place.at(key), key, error=error)
         try:
             u = units.unit(name)
         except ValueError as exc:
@@ -485,72 +344,95 @@ def file_units(data: Mapping[str, Any], place: Place,
 
 
 def _robot_from_data(data: dict[str, Any], place: Place, joint_lines: list[int]) -> Robot:
-    unknown_keys(data, MODEL_KEYS, place, "a robot model")
+    unknown_keys(data, MODEL_KEYS, place, "a robot model", error=RobotModelError)
     length, angle = file_units(data, place, RobotModelError)
     rows_data = data.get("joint")
     if not isinstance(rows_data, list) or not rows_data:
         raise RobotModelError(f"{place.at('joint')}: a robot needs at least one [[joint]] table")
-    rows: list[DHRow] = []
-    joints: list[Joint] = []
-    for i, jd in enumerate(rows_data):
-        # a joint's mistakes name the joint's table (its [[joint]] line) and the key
-        jp = place.table(joint_lines[i] if i < len(joint_lines) else 0, f"joint {i + 1}", by_key=False)
-        if not isinstance(jd, dict):
-            raise RobotModelError(f"{jp.at()}: a [[joint]] is a table, got {jd!r}")
-        for key in ("type", "theta", "alpha", "a", "d", "range"):
-            if key not in jd:
-                raise RobotModelError(f"{jp.at()}: missing {key!r}")
-        unknown_keys(jd, JOINT_KEYS, jp, "a [[joint]]")
-        kind = text_value(jd["type"], jp.at(), "type")
-        try:
-            jtype = JointType(kind.lower())
-        except ValueError:
-            raise RobotModelError(
-                f"{jp.at()}: type must be 'revolute' or 'prismatic', got {jd['type']!r}"
-            ) from None
-        revolute = jtype is JointType.REVOLUTE
-        var, var_range = (angle, ANGLE) if revolute else (length, COORDINATE)
-        var_unit = var.name
+    # a joint's mistakes name the joint's table (its [[joint]] line) and the key
+    joint_places = [place.table(joint_lines[i] if i < len(joint_lines) else 0, f"joint {i + 1}", by_key=False)
+                    for i in range(len(rows_data))]
+    read = [_joint(i, jd, jp, length, angle) for i, (jd, jp) in enumerate(zip(rows_data, joint_places,
+                                                                                strict=True))]
+    rows = [row for row, _ in read]
+    joints = [joint for _, joint in read]
+    _unique_joint_names(joints, place, joint_lines)
+    ik = text_value(data.get("ik", "numeric"), place.at("ik"), "ik", error=RobotModelError)
+    if ik not in IK_SOLVERS:
+        raise RobotModelError(f"{place.at('ik')}: ik must be one of {', '.join(IK_SOLVERS)}, got {ik!r}")
+    stem = Path(place.file).stem
+    return Robot(
+        name=text_value(data.get("name", stem), place.at("name"), "name", _NAME,
+                        "a model name (letters, digits, _ . + -)", error=RobotModelError),
+        title=text_value(data.get("title", stem), place.at("title"), "title", error=RobotModelError),
+        rows=tuple(rows),
+        joints=tuple(joints),
+        postures=_postures(data, place, rows, joints, length, angle),
+        ik_solver=ik,
+        base_matrix=_matrix4(placement(data.get("base"), length, angle, _table_place(place, "base"), "base")),
+        tool_matrix=_matrix4(placement(data.get("tool"), length, angle, _table_place(place, "tool"), "tool")),
+        source=place.file,
+    )
 
-        def num(key: str, rng: Range, scale: float, unit: str, default: object = None,
-                jd: dict[str, Any] = jd, jp: Place = jp) -> float:
-            return checked(jd.get(key, default), jp.at(), key, rng, scale, unit)
 
-        rng = jd["range"]
-        if not isinstance(rng, list) or len(rng) != 2:
-            raise RobotModelError(f"{jp.at()}: range must be [lower, upper], got {rng!r}")
-        lo, hi = (checked(v, jp.at(), "range", var_range, var.scale, var_unit) for v in rng)
-        if lo >= hi:
-            raise RobotModelError(f"{jp.at()}: range lower bound must be below the upper bound")
-        rows.append(
-            DHRow(
-                joint_type=jtype,
-                theta=num("theta", ANGLE, angle.scale, angle.name),
-                d=num("d", COORDINATE, length.scale, length.name),
-                a=num("a", COORDINATE, length.scale, length.name),
-                alpha=num("alpha", ANGLE, angle.scale, angle.name),
-                offset=num("offset", var_range, var.scale, var_unit, 0),
-            )
-        )
-        per_s = f"{var_unit}/s"
-        joints.append(
-            Joint(
-                name=text_value(jd.get("name", f"joint{i + 1}"), jp.at(), "name"),
-                joint_type=jtype,
-                lower=lo,
-                upper=hi,
-                max_velocity=num("max_velocity", RATE, var.scale, per_s, 1.0),
-                max_acceleration=num("max_acceleration", RATE, var.scale, per_s + "²", 2.0),
-                max_jerk=num("max_jerk", RATE, var.scale, per_s + "³", 20.0),
-                mass=num("mass", LINK_MASS, 1.0, "kg", 1.0),
-            )
-        )
+def _joint(i: int, jd: object, jp: Place, length: units.Unit, angle: units.Unit) -> tuple[DHRow, Joint]:
+    """Joint ``i`` (0-based) of a model file: its DH row and its limits, in SI."""
+    if not isinstance(jd, dict):
+        raise RobotModelError(f"{jp.at()}: a [[joint]] is a table, got {jd!r}")
+    for key in ("type", "theta", "alpha", "a", "d", "range"):
+        if key not in jd:
+            raise RobotModelError(f"{jp.at()}: missing {key!r}")
+    unknown_keys(jd, JOINT_KEYS, jp, "a [[joint]]", error=RobotModelError)
+    kind = text_value(jd["type"], jp.at(), "type", error=RobotModelError)
+    try:
+        jtype = JointType(kind.lower())
+    except ValueError:
+        raise RobotModelError(f"{jp.at()}: type must be 'revolute' or 'prismatic', "
+                              f"got {jd['type']!r}") from None
+    var, var_range = (angle, ANGLE) if jtype is JointType.REVOLUTE else (length, COORDINATE)
+
+    def num(key: str, rng: Range, scale: float, unit: str, default: object = None) -> float:
+        return checked(jd.get(key, default), jp.at(), key, rng, scale, unit, error=RobotModelError)
+
+    bounds = number_list(jd["range"], 2, f"{jp.at()}: range must be [lower, upper]", error=RobotModelError)
+    lo, hi = (checked(v, jp.at(), "range", var_range, var.scale, var.name, error=RobotModelError)
+              for v in bounds)
+    if lo >= hi:
+        raise RobotModelError(f"{jp.at()}: range lower bound must be below the upper bound")
+    row = DHRow(
+        joint_type=jtype,
+        theta=num("theta", ANGLE, angle.scale, angle.name),
+        d=num("d", COORDINATE, length.scale, length.name),
+        a=num("a", COORDINATE, length.scale, length.name),
+        alpha=num("alpha", ANGLE, angle.scale, angle.name),
+        offset=num("offset", var_range, var.scale, var.name, 0),
+    )
+    per_s = f"{var.name}/s"
+    joint = Joint(
+        name=text_value(jd.get("name", f"joint{i + 1}"), jp.at(), "name", error=RobotModelError),
+        joint_type=jtype,
+        lower=lo,
+        upper=hi,
+        max_velocity=num("max_velocity", RATE, var.scale, per_s, 1.0),
+        max_acceleration=num("max_acceleration", RATE, var.scale, per_s + "²", 2.0),
+        max_jerk=num("max_jerk", RATE, var.scale, per_s + "³", 20.0),
+        mass=num("mass", LINK_MASS, 1.0, "kg", 1.0),
+    )
+    return row, joint
+
+
+def _unique_joint_names(joints: list[Joint], place: Place, joint_lines: list[int]) -> None:
     seen: dict[str, int] = {}
     for k, j in enumerate(joints):
         if j.name in seen:
             raise RobotModelError(f"{place.table(joint_lines[k] if k < len(joint_lines) else 0).at()}: "
                                   f"joint {k + 1}: joint {seen[j.name] + 1} is called {j.name!r} too")
         seen[j.name] = k
+
+
+def _postures(data: dict[str, Any], place: Place, rows: list[DHRow], joints: list[Joint],
+              length: units.Unit, angle: units.Unit) -> dict[str, tuple[float, ...]]:
+    """The model's named postures (SI): ``figure`` (all-revolute arms), the file's, then ``zero``."""
     scales = [(angle, ANGLE) if j.joint_type is JointType.REVOLUTE else (length, COORDINATE) for j in joints]
     postures: dict[str, tuple[float, ...]] = {}
     if all(r.is_revolute for r in rows):
@@ -566,7 +448,7 @@ def _robot_from_data(data: dict[str, Any], place: Place, joint_lines: list[int])
                 f"{pp.at(pname)}: posture {pname!r} needs {len(rows)} values, got {values!r}"
             )
         postures[str(pname)] = tuple(
-            checked(v, pp.at(pname), f"posture {pname}", rng, u.scale, u.name)
+            checked(v, pp.at(pname), f"posture {pname}", rng, u.scale, u.name, error=RobotModelError)
             for v, (u, rng) in zip(values, scales, strict=True)
         )
         for k, (v, joint) in enumerate(zip(postures[str(pname)], joints, strict=True)):
@@ -574,27 +456,7 @@ def _robot_from_data(data: dict[str, Any], place: Place, joint_lines: list[int])
                 raise RobotModelError(f"{pp.at(pname)}: posture {pname!r}: joint {k + 1} ({joint.name}) "
                                       f"= {values[k]!r} lies outside its range")
     postures.setdefault("zero", tuple(0.0 for _ in rows))
-    ik = text_value(data.get("ik", "numeric"), place.at("ik"), "ik")
-    if ik not in IK_SOLVERS:
-        raise RobotModelError(f"{place.at('ik')}: ik must be one of {', '.join(IK_SOLVERS)}, got {ik!r}")
-    return Robot(
-        name=text_value(data.get("name", Path(place.file).stem), place.at("name"), "name", pattern=_NAME,
-                        shape="a model name (letters, digits, _ . + -)"),
-        title=text_value(data.get("title", Path(place.file).stem), place.at("title"), "title"),
-        rows=tuple(rows),
-        joints=tuple(joints),
-        postures=postures,
-        ik_solver=ik,
-        base_matrix=_matrix4(placement(data.get("base"), length, angle, _table_place(place, "base"), "base")),
-        tool_matrix=_matrix4(placement(data.get("tool"), length, angle, _table_place(place, "tool"), "tool")),
-        source=place.file,
-    )
-
-
-def header_line(place: Place, name: str) -> int:
-    """The line of the ``[name]`` table header (0 when the file has none)."""
-    pattern = re.compile(rf"^[ \t]*\[[ \t]*{re.escape(name)}[ \t]*\][ \t]*(#.*)?$")
-    return next((n for n, text in enumerate(place.lines, 1) if pattern.match(text)), 0)
+    return postures
 
 
 def _table_place(place: Place, key: str) -> str | Place:
@@ -625,15 +487,13 @@ def placement(
     if not isinstance(spec, dict):
         raise err(f"{here}: {what} must be a table with xyz and rotations, got {spec!r}")
     if isinstance(where, Place):
-        unknown_keys(spec, PLACEMENT_KEYS, where, what, err)
+        unknown_keys(spec, PLACEMENT_KEYS, where, what, error=err)
     else:
         for key in spec:
             if key not in PLACEMENT_KEYS:
                 raise err(f"{here}: {what} has no key {key!r} (it has xyz and rotations)")
-    xyz = spec.get("xyz", [0, 0, 0])
-    if not isinstance(xyz, list) or len(xyz) != 3:
-        raise err(f"{at_xyz}: {what}.xyz must have 3 numbers, got {xyz!r}")
-    p = [checked(v, at_xyz, f"{what}.xyz", COORDINATE, length.scale, length.name, err) for v in xyz]
+    xyz = number_list(spec.get("xyz", [0, 0, 0]), 3, f"{at_xyz}: {what}.xyz must have 3 numbers", error=err)
+    p = [checked(v, at_xyz, f"{what}.xyz", COORDINATE, length.scale, length.name, error=err) for v in xyz]
     r = np.eye(3)
     axes = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
     steps = spec.get("rotations", [])
@@ -643,6 +503,6 @@ def placement(
         if not (isinstance(step, list) and len(step) == 2 and isinstance(step[0], str)
                 and step[0].lower() in axes):
             raise err(f"{at_rot}: {what}.rotations entries look like [\"z\", 90], got {step!r}")
-        turn = checked(step[1], at_rot, f"{what}.rotations angle", ANGLE, angle.scale, angle.name, err)
+        turn = checked(step[1], at_rot, f"{what}.rotations angle", ANGLE, angle.scale, angle.name, error=err)
         r = r @ rot_axis(axes[step[0].lower()], turn)
     return homogeneous(r, p)

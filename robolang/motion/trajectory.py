@@ -347,19 +347,7 @@ def plan(
     with ``relation`` constrains the total (see the module docstring).
     Raises :class:`TrajectoryError` when the request cannot be met.
     """
-    pts = np.asarray(waypoints, dtype=np.float64)
-    if pts.ndim != 2 or pts.shape[1] != limits.dof or len(pts) < 1:
-        raise ValueError(f"waypoints must have shape (K, {limits.dof})")
-    _check_duration(duration)
-    _check_points(pts)
-    for d in segment_durations or ():
-        _check_duration(d)
-    if segment_durations is not None and len(segment_durations) != len(pts) - 1:
-        raise ValueError("one segment duration (or None) per segment")
-    fixed = list(segment_durations) if segment_durations is not None else [None] * (len(pts) - 1)
-    if segment_durations is None and not via_velocities:
-        pts = _dedupe(pts)
-        fixed = [None] * (len(pts) - 1)
+    pts, fixed = _request(waypoints, limits, duration, segment_durations, via_velocities)
     if len(pts) == 1:
         if duration is not None and relation in ("exactly", "at_least") and duration > 0:
             return _hold(pts[0], limits, duration)
@@ -371,28 +359,7 @@ def plan(
         fastest = rest
         vias = zero
     else:
-        vias = _via_velocities(pts, [s.duration for s in rest.segments], limits)
-        # refine: the pass-through speeds make the segments shorter, so the mean speeds (and
-        # with them the pass-through speeds) rise; a few rounds converge (densely sampled
-        # straight lines need them, a handful of via points hardly change)
-        best = _chain(pts, vias, limits, fixed)
-        for _ in range(REFINE_ROUNDS if len(pts) > 2 else 0):
-            better_vias = _via_velocities(pts, [s.duration for s in best.segments], limits)
-            better = _chain(pts, better_vias, limits, fixed)
-            if better.duration >= best.duration * (1 - 1e-3):
-                break
-            vias, best = better_vias, better
-        for i, v in (via_velocities or {}).items():
-            if not 0 < i < len(pts) - 1:
-                raise ValueError("a fixed velocity belongs to an inner waypoint")
-            over = np.abs(v) > limits.velocity + 1e-12
-            if over.any():
-                j = int(np.argmax(over))
-                raise TrajectoryError(
-                    f"the velocity through via point {i} needs joint {j + 1} to move at "
-                    f"{abs(v[j]):.3g}, above its limit {limits.velocity[j]:.3g} (SI units)"
-                )
-            vias[i] = v
+        vias = _passing_vias(pts, limits, fixed, rest, via_velocities or {})
         fastest = _chain(pts, vias, limits, fixed)
     _check_fixed(fastest, fixed)
     if duration is None:
@@ -412,6 +379,58 @@ def plan(
             )
         return fastest
     return _stretch(pts, vias, limits, fixed, fastest, duration)
+
+
+def _request(
+    waypoints: FloatArray | Sequence[Sequence[float]],
+    limits: Limits,
+    duration: float | None,
+    segment_durations: Sequence[float | None] | None,
+    via_velocities: dict[int, FloatArray] | None,
+) -> tuple[FloatArray, list[float | None]]:
+    """The checked waypoints (repeats dropped when nothing refers to them by index), segment times."""
+    pts = np.asarray(waypoints, dtype=np.float64)
+    if pts.ndim != 2 or pts.shape[1] != limits.dof or len(pts) < 1:
+        raise ValueError(f"waypoints must have shape (K, {limits.dof})")
+    _check_duration(duration)
+    _check_points(pts)
+    for d in segment_durations or ():
+        _check_duration(d)
+    if segment_durations is not None and len(segment_durations) != len(pts) - 1:
+        raise ValueError("one segment duration (or None) per segment")
+    if segment_durations is None and not via_velocities:
+        pts = _dedupe(pts)
+    if segment_durations is None:
+        return pts, [None] * (len(pts) - 1)
+    return pts, list(segment_durations)
+
+
+def _passing_vias(pts: FloatArray, limits: Limits, fixed: Sequence[float | None], rest: Trajectory,
+                  via_velocities: dict[int, FloatArray]) -> FloatArray:
+    """The velocities through the waypoints, from the stop-at-every-waypoint times ``rest``."""
+    vias = _via_velocities(pts, [s.duration for s in rest.segments], limits)
+    # refine: the pass-through speeds make the segments shorter, so the mean speeds (and
+    # with them the pass-through speeds) rise; a few rounds converge (densely sampled
+    # straight lines need them, a handful of via points hardly change)
+    best = _chain(pts, vias, limits, fixed)
+    for _ in range(REFINE_ROUNDS if len(pts) > 2 else 0):
+        better_vias = _via_velocities(pts, [s.duration for s in best.segments], limits)
+        better = _chain(pts, better_vias, limits, fixed)
+        if better.duration >= best.duration * (1 - 1e-3):
+            break
+        vias, best = better_vias, better
+    for i, v in via_velocities.items():
+        if not 0 < i < len(pts) - 1:
+            raise ValueError("a fixed velocity belongs to an inner waypoint")
+        over = np.abs(v) > limits.velocity + 1e-12
+        if over.any():
+            j = int(np.argmax(over))
+            raise TrajectoryError(
+                f"the velocity through via point {i} needs joint {j + 1} to move at "
+                f"{abs(v[j]):.3g}, above its limit {limits.velocity[j]:.3g} (SI units)"
+            )
+        vias[i] = v
+    return vias
 
 
 def _check_points(pts: FloatArray) -> None:

@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from robolang.recording.protocol import ArmSample, Event
+from robolang.source import read_text_file
 from robolang.spatial.types import FloatArray
 from robolang.workcell.cell import Cell
 
@@ -91,9 +92,13 @@ class JointLog:
 def read_trajectory(path: Path, cell: Cell) -> JointLog:
     """Read a trajectory written for ``cell`` (the same arms and joints)."""
     try:
-        text = path.read_text(encoding="utf-8")
+        text = read_text_file(path)
     except FileNotFoundError:
         raise TrajectoryError(f"{path}: no such file") from None
+    except UnicodeDecodeError as exc:
+        raise TrajectoryError(f"{path}: it is not UTF-8 text ({exc.reason} at byte {exc.start})") from None
+    except OSError as exc:  # a folder, a FIFO, a device, too large
+        raise TrajectoryError(f"cannot read {path}: {exc.strerror or exc}") from None
     rows = list(csv.reader(text.splitlines()))
     want = _columns(cell)
     if not rows or rows[0] != want:

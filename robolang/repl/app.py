@@ -197,45 +197,47 @@ class SessionCompleter(Completer):
 def jog_mode(session: Session) -> None:
     """Jog the arm with keys until Enter (or q / Esc): see docs/pages/repl.md for the keys."""
     from prompt_toolkit.application import Application
-    from prompt_toolkit.key_binding import KeyBindings
     from prompt_toolkit.layout import HSplit, Layout, Window
     from prompt_toolkit.layout.controls import FormattedTextControl
 
     from robolang.repl.show import jog_status
 
-    state = session.jog
-    message = [""]
-    keys = KeyBindings()
+    jog = _Jog(session)
+    control = FormattedTextControl(lambda: jog_status(session, jog.state, jog.message))
+    app: Any = Application(layout=Layout(HSplit([Window(control)])), key_bindings=_jog_keys(jog),
+                           full_screen=False)
+    app.run()
 
-    def move(sign: float) -> None:
-        rotary = (state.mode == "joint" and _rotary(session, state.axis)) or state.axis.startswith("r")
+
+class _Jog:
+    """What jog mode's keys do: select an axis, move along it, change the mode or the step, teach."""
+
+    def __init__(self, session: Session) -> None:
+        self.session = session
+        self.state = session.jog
+        self.message = ""  # the status line's last word (an error starts with "!")
+
+    def move(self, sign: float) -> None:
+        state = self.state
+        rotary = (state.mode == "joint" and _rotary(self.session, state.axis)) or state.axis.startswith("r")
         amount = sign * (state.step_deg if rotary else state.step_mm)
         try:
-            session.jog_by(state.axis, amount, state.mode)
-            message[0] = ""
+            self.session.jog_by(state.axis, amount, state.mode)
+            self.message = ""
         except SessionError as exc:
-            message[0] = f"! {exc}"
+            self.message = f"! {exc}"
 
-    def select(axis: str) -> None:
+    def select(self, axis: str) -> None:
         if axis.isdigit():
-            state.mode, state.axis = "joint", axis
+            self.state.mode, self.state.axis = "joint", axis
         else:
-            if state.mode == "joint":
-                state.mode = "station"
-            state.axis = axis
-        message[0] = ""
+            if self.state.mode == "joint":
+                self.state.mode = "station"
+            self.state.axis = axis
+        self.message = ""
 
-    for digit in "123456789":
-        keys.add(digit)(lambda _e, d=digit: select(d))
-    for key, axis in (("x", "x"), ("y", "y"), ("z", "z"), ("a", "rx"), ("b", "ry"), ("c", "rz")):
-        keys.add(key)(lambda _e, a=axis: select(a))
-    for key in ("+", "=", "right", "up"):
-        keys.add(key)(lambda _e: move(+1.0))
-    for key in ("-", "left", "down"):
-        keys.add(key)(lambda _e: move(-1.0))
-
-    @keys.add("m")
-    def _mode(_e: Any) -> None:
+    def next_mode(self) -> None:
+        state = self.state
         order = ("joint", "station", "hand")
         state.mode = order[(order.index(state.mode) + 1) % 3]
         if state.mode == "joint" and not state.axis.isdigit():
@@ -243,28 +245,36 @@ def jog_mode(session: Session) -> None:
         elif state.mode != "joint" and state.axis.isdigit():
             state.axis = "x"
 
-    def resize(direction: int) -> None:
-        i = min(len(STEPS_MM) - 1, max(0, _nearest(STEPS_MM, state.step_mm) + direction))
-        state.step_mm, state.step_deg = STEPS_MM[i], STEPS_DEG[i]
+    def resize(self, direction: int) -> None:
+        i = min(len(STEPS_MM) - 1, max(0, _nearest(STEPS_MM, self.state.step_mm) + direction))
+        self.state.step_mm, self.state.step_deg = STEPS_MM[i], STEPS_DEG[i]
 
-    keys.add("[")(lambda _e: resize(-1))
-    keys.add("]")(lambda _e: resize(+1))
+    def here(self) -> None:
+        name = f"p{len(self.session.taught) + 1}"
+        outcome = self.session.here(name)
+        self.message = f"taught {name}" if outcome.exit_code == 0 else f"! {outcome.message}"
 
-    @keys.add("h")
-    def _here(_e: Any) -> None:
-        name = f"p{len(session.taught) + 1}"
-        outcome = session.here(name)
-        message[0] = f"taught {name}" if outcome.exit_code == 0 else f"! {outcome.message}"
 
-    def leave(event: Any) -> None:
-        event.app.exit()
+def _jog_keys(jog: _Jog) -> Any:
+    """Jog mode's key bindings (prompt_toolkit ``KeyBindings``)."""
+    from prompt_toolkit.key_binding import KeyBindings
 
+    keys = KeyBindings()
+    for digit in "123456789":
+        keys.add(digit)(lambda _e, d=digit: jog.select(d))
+    for key, axis in (("x", "x"), ("y", "y"), ("z", "z"), ("a", "rx"), ("b", "ry"), ("c", "rz")):
+        keys.add(key)(lambda _e, a=axis: jog.select(a))
+    for key in ("+", "=", "right", "up"):
+        keys.add(key)(lambda _e: jog.move(+1.0))
+    for key in ("-", "left", "down"):
+        keys.add(key)(lambda _e: jog.move(-1.0))
+    keys.add("m")(lambda _e: jog.next_mode())
+    keys.add("[")(lambda _e: jog.resize(-1))
+    keys.add("]")(lambda _e: jog.resize(+1))
+    keys.add("h")(lambda _e: jog.here())
     for key in ("enter", "q", "escape", "c-c", "c-d"):
-        keys.add(key)(leave)
-
-    control = FormattedTextControl(lambda: jog_status(session, state, message[0]))
-    app: Any = Application(layout=Layout(HSplit([Window(control)])), key_bindings=keys, full_screen=False)
-    app.run()
+        keys.add(key)(lambda event: event.app.exit())
+    return keys
 
 
 def _rotary(session: Session, axis: str) -> bool:

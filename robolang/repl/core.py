@@ -118,67 +118,85 @@ class Repl:
         if not words:
             raise SessionError("a ':' alone is no command; :help lists them")
         name, args = words[0].lower(), words[1:]
-        s = self.session
-        if name in ("quit", "exit", "q"):
-            return Reply(0, leave=True)
-        if name == "help":
-            self.write(HELP.rstrip())
-        elif name == "where":
-            from robolang.repl.show import where_text
-
-            self.write(where_text(s.where(), s.arm))
-        elif name == "vars":
-            from robolang.repl.show import vars_text
-
-            self.write(vars_text(s))
-        elif name == "load":
-            path = Path(self._one(args, ":load FILE"))
-            if not path.is_file():
-                raise SessionError(f"cannot read {path}: no such file")
-            try:
-                outcome = s.load(path)
-            except UnicodeDecodeError as exc:
-                raise SessionError(f"cannot read {path}: it is not UTF-8 text ({exc.reason})") from None
-            except OSError as exc:
-                raise SessionError(f"cannot read {path}: {exc.strerror or exc}") from None
-            return self.report(outcome)
-        elif name == "save":
-            path = Path(self._one(args, ":save FILE"))
-            s.save(path)
-            self.write(f"saved {len(s.variables())} variable(s) to {path}")
-        elif name == "record":
-            what = self._one(args, ":record FILE.rrd | :record off")
-            if what.lower() == "off":
-                closed = s.record_off()
-                self.write(f"recording closed: {closed}" if closed else "not recording")
-            else:
-                s.record(Path(what))
-                self.write(f"recording to {what}")
-        elif name == "dialect":
-            if args:
-                s.switch_dialect(args[0].lower())
-            self.write(f"dialect: {s.dialect}")
-        elif name == "arm":
-            if args:
-                arm = args[0].lower()
-                if arm not in s.cell.arms:
-                    raise SessionError(f"the cell '{s.cell.name}' has no arm {arm!r} "
-                                       f"(it has: {', '.join(s.cell.arms)})")
-                s.arm = arm
-            self.write(f"arm: {s.arm}")
-        elif name == "cell":
-            if args:
-                s.switch_cell(self._one(args, ":cell NAME|FILE"))
-            self.write(f"cell: {s.cell.name} (arms: {', '.join(s.cell.arms)})")
-        elif name == "jog":
-            return self._jog(args)
-        elif name == "teach":
-            return self._teach(args)
-        elif name == "reset":
-            s.reset()
-            self.write("reset: a fresh simulation")
-        else:
+        command = _META.get(name)
+        if command is None:
             raise SessionError(f"unknown command ':{name}' (:help lists them)")
+        return command(self, args)
+
+    def _quit(self, _args: list[str]) -> Reply:
+        return Reply(0, leave=True)
+
+    def _help(self, _args: list[str]) -> Reply:
+        self.write(HELP.rstrip())
+        return Reply()
+
+    def _where(self, _args: list[str]) -> Reply:
+        from robolang.repl.show import where_text
+
+        self.write(where_text(self.session.where(), self.session.arm))
+        return Reply()
+
+    def _vars(self, _args: list[str]) -> Reply:
+        from robolang.repl.show import vars_text
+
+        self.write(vars_text(self.session))
+        return Reply()
+
+    def _load(self, args: list[str]) -> Reply:
+        path = Path(self._one(args, ":load FILE"))
+        if not path.is_file():
+            raise SessionError(f"cannot read {path}: no such file")
+        try:
+            outcome = self.session.load(path)
+        except UnicodeDecodeError as exc:
+            raise SessionError(f"cannot read {path}: it is not UTF-8 text ({exc.reason})") from None
+        except OSError as exc:
+            raise SessionError(f"cannot read {path}: {exc.strerror or exc}") from None
+        return self.report(outcome)
+
+    def _save(self, args: list[str]) -> Reply:
+        path = Path(self._one(args, ":save FILE"))
+        self.session.save(path)
+        self.write(f"saved {len(self.session.variables())} variable(s) to {path}")
+        return Reply()
+
+    def _record(self, args: list[str]) -> Reply:
+        what = self._one(args, ":record FILE.rrd | :record off")
+        if what.lower() == "off":
+            closed = self.session.record_off()
+            self.write(f"recording closed: {closed}" if closed else "not recording")
+        else:
+            self.session.record(Path(what))
+            self.write(f"recording to {what}")
+        return Reply()
+
+    def _dialect(self, args: list[str]) -> Reply:
+        if args:
+            self.session.switch_dialect(args[0].lower())
+        self.write(f"dialect: {self.session.dialect}")
+        return Reply()
+
+    def _arm(self, args: list[str]) -> Reply:
+        s = self.session
+        if args:
+            arm = args[0].lower()
+            if arm not in s.cell.arms:
+                raise SessionError(f"the cell '{s.cell.name}' has no arm {arm!r} "
+                                   f"(it has: {', '.join(s.cell.arms)})")
+            s.arm = arm
+        self.write(f"arm: {s.arm}")
+        return Reply()
+
+    def _cell(self, args: list[str]) -> Reply:
+        s = self.session
+        if args:
+            s.switch_cell(self._one(args, ":cell NAME|FILE"))
+        self.write(f"cell: {s.cell.name} (arms: {', '.join(s.cell.arms)})")
+        return Reply()
+
+    def _reset(self, _args: list[str]) -> Reply:
+        self.session.reset()
+        self.write("reset: a fresh simulation")
         return Reply()
 
     def _one(self, args: list[str], usage: str) -> str:
@@ -241,3 +259,23 @@ class Repl:
             return float(text)
         except ValueError:
             raise SessionError(f"speed {text!r} is not a number") from None
+
+
+#: The meta commands by name (``:q`` is ``:quit``); a test checks it covers META_COMMANDS.
+_META: dict[str, Callable[[Repl, list[str]], Reply]] = {
+    "help": Repl._help,
+    "where": Repl._where,
+    "vars": Repl._vars,
+    "load": Repl._load,
+    "save": Repl._save,
+    "record": Repl._record,
+    "dialect": Repl._dialect,
+    "arm": Repl._arm,
+    "cell": Repl._cell,
+    "jog": Repl._jog,
+    "teach": Repl._teach,
+    "reset": Repl._reset,
+    "quit": Repl._quit,
+    "exit": Repl._quit,
+    "q": Repl._quit,
+}

@@ -11,17 +11,14 @@ from typing import Any
 
 import numpy as np
 
+from robolang.display import clean, matrix_mm
 from robolang.runtime.executor import RunResult
 from robolang.spatial.rotation import quaternion_xyzw
 from robolang.spatial.types import FloatArray
 
 
 def _clean(x: float, digits: int = 6) -> float | None:
-    v = float(x)
-    if not math.isfinite(v):
-        return None
-    v = round(v, digits)
-    return 0.0 if v == 0 else v
+    return clean(x, digits)
 
 
 def json_safe(value: Any) -> Any:
@@ -36,9 +33,7 @@ def json_safe(value: Any) -> Any:
 
 
 def _frame_mm(t: FloatArray) -> list[list[float | None]]:
-    m = np.array(t, dtype=float)
-    m[:3, 3] *= 1000.0
-    return [[_clean(v) for v in row] for row in m]
+    return matrix_mm(t, 6)
 
 
 def _quaternion_xyzw(r: FloatArray) -> list[float | None]:

@@ -1,4 +1,4 @@
-"""Check and run a program file: pick the cell and backend, execute, return the result."""
+"""Run a checked program on a backend: build the backend and the recorders, execute, close all."""
 
 from __future__ import annotations
 
@@ -14,24 +14,9 @@ from robolang.ir import nodes as ir
 from robolang.recording.protocol import Recorder
 from robolang.runtime.executor import Executor, RunEvent, RunOptions, RunResult
 from robolang.source import SourceFile
-from robolang.workcell.cell import Cell, load_cell
+from robolang.workcell.cell import Cell
 
-#: The cell each dialect runs in when none is given.
-DEFAULT_CELLS = {"al": "default", "aml": "rs1"}
 BACKENDS = ("bullet", "kinematic")
-
-
-def with_robot(cell: Cell, model: str) -> Cell:
-    """The cell with its first arm's robot model replaced (its base and tool kept)."""
-    from robolang.kinematics.robot import robot
-
-    name, spec = next(iter(cell.arms.items()))
-    placed = robot(model).with_base(spec.robot.base).with_tool(spec.robot.tool)
-    start = spec.start if spec.start in placed.postures else "zero"
-    park = spec.park if spec.park in placed.postures else "zero"
-    arms = dict(cell.arms)
-    arms[name] = replace(spec, robot=placed, start=start, park=park)
-    return replace(cell, arms=arms)
 
 
 def execute(
@@ -61,58 +46,66 @@ def execute(
     if (snapshot is not None or video is not None) and backend != "bullet":
         raise ValueError("pictures (snapshot, video) need the PyBullet backend")
     world = make_backend(cell, backend, gui)
-    recorder: Recorder | None = None
     parts: list[Recorder] = []
     view: Any = None
     try:
-        if save is not None:
-            from robolang.recording.rerun_recorder import RerunRecorder
-
-            name = Path(program.files[0]).stem if program.files else "program"
-            parts.append(RerunRecorder(save, cell, name))
         if camera is not None and (video is not None or snapshot is not None):
             default = world.default_camera()  # type: ignore[attr-defined]
             view = replace(default, yaw=camera[0], pitch=camera[1], distance=camera[2])
-        if video is not None:
-            from robolang.recording.pictures import VideoRecorder
-
-            parts.append(VideoRecorder(world, video, fps, camera=view))  # type: ignore[arg-type]
-        if trajectory is not None:
-            from robolang.recording.trajectory_csv import CsvRecorder
-
-            parts.append(CsvRecorder(trajectory, cell))
-        if parts:
-            from robolang.recording.pictures import Recorders
-
-            recorder = parts[0] if len(parts) == 1 else Recorders(*parts)
-            for d in check_diagnostics:
-                recorder.event(RunEvent(0.0, d.span.file, d.span.line, d.severity.value,
-                                        f"{d.code}: {d.message}"))
+        name = Path(program.files[0]).stem if program.files else "program"
+        parts = _recorders(world, cell, name, save, video, fps, view, trajectory)
+        recorder = _combined(parts, check_diagnostics)
         return Executor(program, world, cell, options, on_event, dict(sources or {}), recorder).run()
     finally:
+        _finish(world, parts, snapshot, view)
+
+
+def _recorders(world: Backend, cell: Cell, name: str, save: Path | None, video: Path | None, fps: float,
+               view: Any, trajectory: Path | None) -> list[Recorder]:
+    """The recorders a run writes to: rerun, video, joint log (each only if asked for)."""
+    parts: list[Recorder] = []
+    if save is not None:
+        from robolang.recording.rerun_recorder import RerunRecorder
+
+        parts.append(RerunRecorder(save, cell, name))
+    if video is not None:
+        from robolang.recording.pictures import VideoRecorder
+
+        parts.append(VideoRecorder(world, video, fps, camera=view))  # type: ignore[arg-type]
+    if trajectory is not None:
+        from robolang.recording.trajectory_csv import CsvRecorder
+
+        parts.append(CsvRecorder(trajectory, cell))
+    return parts
+
+
+def _combined(parts: list[Recorder], check_diagnostics: tuple[Diagnostic, ...]) -> Recorder | None:
+    """One recorder for ``parts`` (None for none), told the check's warnings first."""
+    if not parts:
+        return None
+    from robolang.recording.pictures import Recorders
+
+    recorder = parts[0] if len(parts) == 1 else Recorders(*parts)
+    for d in check_diagnostics:
+        recorder.event(RunEvent(0.0, d.span.file, d.span.line, d.severity.value, f"{d.code}: {d.message}"))
+    return recorder
+
+
+def _finish(world: Backend, parts: list[Recorder], snapshot: Path | None, view: Any) -> None:
+    """The snapshot, then every recorder closed (even if another fails), then the backend."""
+    try:
+        if snapshot is not None:
+            from robolang.recording.pictures import save_png
+
+            save_png(snapshot, world.render(640, 480, view))  # type: ignore[attr-defined]
+    finally:
         try:
-            if snapshot is not None:
-                from robolang.recording.pictures import save_png
+            if parts:
+                from robolang.recording.pictures import Recorders
 
-                save_png(snapshot, world.render(640, 480, view))  # type: ignore[attr-defined]
+                Recorders(*parts).close()
         finally:
-            try:
-                if parts:
-                    from robolang.recording.pictures import Recorders
-
-                    Recorders(*parts).close()  # every one of them, even if another fails
-            finally:
-                world.close()
-
-
-class ProgramErrors(ValueError):
-    """The program has errors; ``diagnostics`` and ``sources`` say which (render them)."""
-
-    def __init__(self, diagnostics: tuple[Diagnostic, ...], sources: dict[str, SourceFile]) -> None:
-        errors = [d for d in diagnostics if d.is_error]
-        super().__init__(f"{len(errors)} error(s), first: {errors[0].span}: {errors[0].message}")
-        self.diagnostics = diagnostics
-        self.sources = sources
+            world.close()
 
 
 def make_backend(cell: Cell, backend: str, gui: bool = False) -> Backend:
@@ -124,44 +117,3 @@ def make_backend(cell: Cell, backend: str, gui: bool = False) -> Backend:
 
         return BulletBackend(cell, gui=gui)
     raise ValueError(f"unknown backend {backend!r} (available: {', '.join(BACKENDS)})")
-
-
-def run_file(
-    path: str | Path,
-    cell: str | Cell | None = None,
-    backend: str = "kinematic",
-    options: RunOptions | None = None,
-    dialect: str | None = None,
-) -> RunResult:
-    """Check and run a program file (SI results); raises :class:`ProgramErrors` if it has errors.
-
-    ``cell`` is a shipped cell name, a cell file, or a :class:`Cell` (default: ``default``
-    for AL, ``rs1`` for AML).
-    """
-    p = Path(path)
-    lang = dialect or p.suffix.lower().lstrip(".")
-    if lang not in ("al", "aml"):
-        raise ValueError(f"{p}: cannot tell the language from the extension; pass dialect='al' or 'aml'")
-    the_cell = cell if isinstance(cell, Cell) else load_cell(cell or DEFAULT_CELLS[lang])
-    program, diagnostics, sources = check_for_run(p, lang, None, the_cell)
-    if program is None or any(d.is_error for d in diagnostics):
-        raise ProgramErrors(diagnostics, sources)
-    return execute(program, the_cell, backend, options, None, sources)
-
-
-def check_for_run(
-    path: Path, dialect: str, robot: str | None, cell: Cell | None = None
-) -> tuple[ir.Program | None, tuple[Diagnostic, ...], dict[str, SourceFile]]:
-    """Check a file as ``run`` does: AML against ``robot``, the cell's named frames predeclared."""
-    frames = tuple(cell.frames) if cell is not None else ()
-    if dialect == "aml":
-        from robolang import aml
-
-        if robot is None and cell is not None:
-            robot = next(iter(cell.arms.values())).robot.name
-        checked = aml.check_file(path, robot=robot or aml.DEFAULT_ROBOT, frames=frames)
-        return checked.program, checked.diagnostics, checked.sources
-    from robolang.al import check_file
-
-    al_checked = check_file(path, frames=frames)
-    return al_checked.program, al_checked.diagnostics, al_checked.sources

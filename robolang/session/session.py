@@ -17,14 +17,17 @@ from typing import Any
 
 import numpy as np
 
+from robolang.al import source_text as al_src
+from robolang.aml import source_text as aml_src
+from robolang.app.programs import DEFAULT_CELLS
 from robolang.backends.protocol import Backend
+from robolang.checking.source_text import number
 from robolang.diagnostics import Diagnostic
 from robolang.ir import nodes as ir, types as t
 from robolang.recording.protocol import Recorder
 from robolang.runtime.errors import RuntimeFailure
 from robolang.runtime.executor import Executor, RunEvent, RunOptions
-from robolang.runtime.run import DEFAULT_CELLS, make_backend
-from robolang.session import source_text as src
+from robolang.runtime.run import make_backend
 from robolang.session.incremental import IncrementalFrontEnd, SessionVariable
 from robolang.source import SourceFile
 from robolang.spatial.types import FloatArray
@@ -91,7 +94,9 @@ JOG_AXES = ("x", "y", "z", "rx", "ry", "rz")
 
 
 @dataclass
-class _World:
+class _Live:
+    """What a live session runs on: the backend, the executor, the incremental front end."""
+
     backend: Backend
     executor: Executor
     front: IncrementalFrontEnd
@@ -123,49 +128,49 @@ class Session:
         self.taught: list[TaughtPoint] = []
         self.jog = JogState()
         self.arm = next(iter(self.cell.arms))
-        self._world = self._build(make_backend(self.cell, backend, gui))
+        self._live = self._build(make_backend(self.cell, backend, gui))
 
     # ---- set-up ------------------------------------------------------------------------
-    def _build(self, backend: Backend) -> _World:
+    def _build(self, backend: Backend) -> _Live:
         robot = self.cell.arms[self.arm].robot.name
         front = IncrementalFrontEnd(self.dialect, robot, tuple(self.cell.frames))
         program = ir.Program(self.dialect, (), (), ("<repl>",))
         executor = Executor(program, backend, self.cell, self.options, self.on_event, self.sources)
         executor.open_session()
-        return _World(backend, executor, front)
+        return _Live(backend, executor, front)
 
     @property
     def executor(self) -> Executor:
         """The executor that runs this session's inputs."""
-        return self._world.executor
+        return self._live.executor
 
     @property
     def front_end(self) -> IncrementalFrontEnd:
         """The incremental checker of this session's dialect."""
-        return self._world.front
+        return self._live.front
 
     @property
     def time(self) -> float:
         """Simulated time so far (s)."""
-        return self._world.executor.t
+        return self._live.executor.t
 
     def close(self) -> None:
         """Close the recording (if any) and the simulation."""
         try:
             self.record_off()
         finally:
-            self._world.backend.close()
+            self._live.backend.close()
 
     def reset(self) -> None:
         """Start again: a fresh simulation, no variables, no taught points (a recording goes on)."""
-        recorder, path = self._world.recorder, self._world.record_path
-        self._world.backend.close()
+        recorder, path = self._live.recorder, self._live.record_path
+        self._live.backend.close()
         self.taught.clear()
         self.sources.clear()
         self.jog = JogState()
-        self._world = self._build(make_backend(self.cell, self.backend_name, self.gui))
-        self._world.recorder, self._world.record_path = recorder, path
-        self._world.executor.recorder = recorder
+        self._live = self._build(make_backend(self.cell, self.backend_name, self.gui))
+        self._live.recorder, self._live.record_path = recorder, path
+        self._live.executor.recorder = recorder
 
     def switch_cell(self, name: str) -> None:
         """Work in another cell (a shipped name or a .toml file): a fresh simulation, as :meth:`reset`."""
@@ -185,33 +190,33 @@ class Session:
             raise SessionError(f"unknown dialect {dialect!r} (available: al, aml)")
         if dialect == self.dialect:
             return
-        old = self._world
+        old = self._live
         self.dialect = dialect
-        world = self._build(old.backend)
-        world.executor.t, world.executor.ticks = old.executor.t, old.executor.ticks
-        world.recorder, world.record_path = old.recorder, old.record_path
-        world.executor.recorder = old.recorder
-        self._world = world
+        live = self._build(old.backend)
+        live.executor.t, live.executor.ticks = old.executor.t, old.executor.ticks
+        live.recorder, live.record_path = old.recorder, old.record_path
+        live.executor.recorder = old.recorder
+        self._live = live
 
     # ---- running input -----------------------------------------------------------------
     def needs_more(self, text: str) -> bool:
         """True when ``text`` is an unfinished statement (the REPL reads another line)."""
         if _HERE.match(text):
             return False
-        return self._world.front.needs_more(text)
+        return self._live.front.needs_more(text)
 
     def submit(self, text: str, name: str | None = None) -> Outcome:
         """Check and run one input. Never raises for the user's mistakes."""
         here = _HERE.match(text)
         if here:
             return self.here(here.group(1))
-        world = self._world
-        inc = world.front.check(text, name)
+        live = self._live
+        inc = live.front.check(text, name)
         self.sources.update(inc.sources)
         if not inc.ok:
             errors = [d for d in inc.diagnostics if d.is_error]
             return Outcome("error", f"{len(errors)} error(s); not run", 1, inc.diagnostics)
-        step = world.executor.run_increment(inc.body, inc.procedures)
+        step = live.executor.run_increment(inc.body, inc.procedures)
         status = {"error": "failed"}.get(step.status, step.status)
         if step.status == "ok":
             for m in _INPUT.finditer(text):
@@ -226,7 +231,7 @@ class Session:
     # ---- looking -----------------------------------------------------------------------
     def where(self) -> list[ArmWhere]:
         """Every arm's joints, tool frame and gripper opening now."""
-        backend = self._world.backend
+        backend = self._live.backend
         out = []
         for name, spec in self.cell.arms.items():
             q = backend.joint_positions(name)
@@ -236,7 +241,7 @@ class Session:
     def variables(self) -> list[tuple[SessionVariable, object]]:
         """The session's variables with their values now (None: no value yet)."""
         out = []
-        for var in self._world.front.variables():
+        for var in self._live.front.variables():
             value = self.value_of(var)
             if var.from_cell and value is None:
                 continue
@@ -246,17 +251,17 @@ class Session:
     def value_of(self, var: SessionVariable) -> object:
         """A variable's value now (a frame through its affixments), None before it has one."""
         try:
-            return self._world.executor.read_global(var.uid, var.name)
+            return self._live.executor.read_global(var.uid, var.name)
         except RuntimeFailure:
             return None
 
     def procedures(self) -> list[str]:
         """The procedures (SUBRs) defined so far."""
-        return self._world.front.procedures()
+        return self._live.front.procedures()
 
     def words(self) -> list[str]:
         """Names to complete: keywords, built-ins, units, devices, the session's names."""
-        return self._world.front.words()
+        return self._live.front.words()
 
     # ---- saving ------------------------------------------------------------------------
     def session_source(self) -> str:
@@ -271,8 +276,8 @@ class Session:
             cell_frame = self.cell.frames.get(var.name.lower()) if var.from_cell else None
             if cell_frame is not None and np.allclose(np.asarray(value), cell_frame, atol=1e-12):
                 continue  # still the cell's own frame
-            word = src.al_type(var.type)
-            text = src.al_value(value, var.type) if value is not None else None
+            word = al_src.al_type(var.type)
+            text = al_src.al_value(value, var.type) if value is not None else None
             if word is None or (value is not None and text is None):
                 skipped.append(var.name)
                 continue
@@ -283,8 +288,8 @@ class Session:
         for word, names in decls.items():
             lines.append(f"{word} {', '.join(names)};")
         lines.extend(assigns)
-        for link in self._world.executor.tree.links.values():
-            rel = src.al_pose(link.relation, "TRANS")
+        for link in self._live.executor.tree.links.values():
+            rel = al_src.al_pose(link.relation, "TRANS")
             mode = "RIGIDLY" if link.rigid else "NONRIGIDLY"
             lines.append(f"AFFIX {link.child.label} TO {link.parent_label} AT {rel} {mode};")
         if skipped:
@@ -296,7 +301,7 @@ class Session:
         for var, value in self.variables():
             if var.from_cell or value is None:
                 continue
-            text = src.aml_value(value)
+            text = aml_src.aml_value(value)
             if text is None:
                 lines.append(f"-- {var.name}: not written (no AML literal for it)")
             else:
@@ -324,15 +329,15 @@ class Session:
             recorder = RerunRecorder(path, self.cell, "repl")
         except OSError as exc:
             raise SessionError(f"cannot record to {path}: {exc.strerror or exc}") from None
-        self._world.recorder, self._world.record_path = recorder, path
-        self._world.executor.recorder = recorder
-        self._world.executor._record()  # the state the recording starts from
+        self._live.recorder, self._live.record_path = recorder, path
+        self._live.executor.recorder = recorder
+        self._live.executor._record()  # the state the recording starts from
 
     def record_off(self) -> Path | None:
         """Close the recording (if any); returns its file."""
-        recorder, path = self._world.recorder, self._world.record_path
-        self._world.recorder = self._world.record_path = None
-        self._world.executor.recorder = None
+        recorder, path = self._live.recorder, self._live.record_path
+        self._live.recorder = self._live.record_path = None
+        self._live.executor.recorder = None
         if recorder is not None:
             recorder.close()
         return path
@@ -340,7 +345,7 @@ class Session:
     @property
     def recording(self) -> Path | None:
         """The file being recorded to, if any."""
-        return self._world.record_path
+        return self._live.record_path
 
     # ---- teaching ----------------------------------------------------------------------
     def here(self, name: str) -> Outcome:
@@ -359,7 +364,7 @@ class Session:
         if arm.lower() not in self.cell.arms:
             return
         spec = self.cell.arms[arm.lower()]
-        q = self._world.backend.joint_positions(arm.lower())
+        q = self._live.backend.joint_positions(arm.lower())
         self._add_point(TaughtPoint(name, arm.lower(), spec.robot.fk(q), q.copy()))
 
     def _add_point(self, point: TaughtPoint) -> None:
@@ -388,9 +393,9 @@ class Session:
         if lang == "al":
             lines = ["{ taught in the robolang REPL: the points in the order they were taught }"]
             for p in self.taught:
-                lines.append(f"FRAME {p.name};  {p.name} ← {src.al_pose(p.frame)};")
+                lines.append(f"FRAME {p.name};  {p.name} ← {al_src.al_pose(p.frame)};")
             if speed < 1:
-                lines.append(f"SPEED_FACTOR ← {src.number(1 / speed)};")
+                lines.append(f"SPEED_FACTOR ← {number(1 / speed)};")
             for p in self.taught:
                 lines.append(f"MOVE {p.arm} TO {p.name};")
             return "\n".join(lines) + "\n"
@@ -400,9 +405,9 @@ class Session:
         for p in self.taught:
             robot = self.cell.arms[p.arm].robot
             prismatic = [not r for r in robot.revolute]
-            lines.append(f"{p.name}: NEW {src.aml_joints(list(p.joints), prismatic)};")
+            lines.append(f"{p.name}: NEW {aml_src.aml_joints(list(p.joints), prismatic)};")
         if speed < 1:
-            lines.append(f"SPEED({src.number(speed)});")
+            lines.append(f"SPEED({number(speed)});")
         dof = self.cell.arms[self.taught[0].arm].robot.dof
         joints = "<" + ", ".join(str(i + 1) for i in range(dof)) + ">"
         for p in self.taught:
@@ -437,7 +442,7 @@ class Session:
         """
         spec = self.cell.arms[self.arm]
         robot = spec.robot
-        q = self._world.backend.joint_positions(self.arm)
+        q = self._live.backend.joint_positions(self.arm)
         how = mode or self.jog.mode
         if axis.isdigit():
             j = int(axis)
@@ -489,11 +494,11 @@ class Session:
         """Jog the arm (see :meth:`jog_target`) and wait until it is there; returns the joints."""
         target = self.jog_target(axis, amount, mode)
         try:
-            self._world.executor.command_arm(self.arm, target, self.jog.speed)
+            self._live.executor.command_arm(self.arm, target, self.jog.speed)
         except RuntimeFailure as exc:
-            self._world.executor.reset_arm_state()
+            self._live.executor.reset_arm_state()
             raise SessionError(exc.message) from None
-        return self._world.backend.joint_positions(self.arm)
+        return self._live.backend.joint_positions(self.arm)
 
     def guide_joints(self, joints: tuple[int, ...]) -> None:
         """Restrict jogging to ``joints`` (AML GUIDE), or lift the restriction with ()."""
@@ -523,4 +528,4 @@ def _write(path: Path, text: str) -> None:
 
 def type_word(ty: t.Type) -> str:
     """How ``:vars`` names a type."""
-    return src.al_type(ty) or str(ty)
+    return al_src.al_type(ty) or str(ty)

@@ -165,7 +165,7 @@ def parse(source: SourceFile) -> TaskFile:
     features: dict[str, Name] = {}
 
     def name(tok: Token) -> Name:
-        return Name(str(tok), node_span(source, tok))
+        return _name(tok, source)
 
     for item in tree.children:
         assert isinstance(item, Tree)
@@ -175,15 +175,7 @@ def parse(source: SourceFile) -> TaskFile:
                 raise RobolangError([error("E921", "a task file names one WORLD", node_span(source, item))])
             world = Name(str(toks[0])[1:-1], node_span(source, toks[0]))
         elif item.data == "state":
-            relations = []
-            for rel in item.children:
-                if isinstance(rel, Tree) and rel.data == "relation":
-                    left, word_tree, right = rel.children
-                    assert isinstance(left, Token) and isinstance(right, Token)
-                    assert isinstance(word_tree, Tree)
-                    word = str(word_tree.children[0]).upper()
-                    relations.append(Relation(name(left), word, name(right), node_span(source, rel)))
-            st = State(name(toks[0]), tuple(relations), node_span(source, item))
+            st = _state(item, toks[0], source)
             key = st.name.text.lower()
             if key in states:
                 raise RobolangError([error("E921", f"the state {st.name.text} is described twice",
@@ -201,14 +193,36 @@ def parse(source: SourceFile) -> TaskFile:
                 raise RobolangError([error("E921", f"the feature {alias.text} is named twice", alias.span)])
             features[alias.text.lower()] = face
         elif item.data == "drive":
-            amount = next(c for c in item.children if isinstance(c, Tree) and c.data == "amount")
-            value, comma = _amount(amount, source)
-            if comma is not None:
-                warnings.append(comma)
-            obj, at, unit, tool = toks
-            statements.append(Drive(name(obj), name(at), value, name(unit), name(tool),
-                                    node_span(source, item)))
+            drive, comma = _drive(item, toks, source)
+            warnings.extend([comma] if comma is not None else [])
+            statements.append(drive)
     return TaskFile(world, states, tuple(statements), source, tuple(warnings), features)
+
+
+def _state(item: Tree[Token], name_tok: Token, source: SourceFile) -> State:
+    """A STATE and its relations."""
+    relations = []
+    for rel in item.children:
+        if isinstance(rel, Tree) and rel.data == "relation":
+            left, word_tree, right = rel.children
+            assert isinstance(left, Token) and isinstance(right, Token)
+            assert isinstance(word_tree, Tree)
+            word = str(word_tree.children[0]).upper()
+            relations.append(Relation(_name(left, source), word, _name(right, source),
+                                      node_span(source, rel)))
+    return State(_name(name_tok, source), tuple(relations), node_span(source, item))
+
+
+def _drive(item: Tree[Token], toks: list[Token], source: SourceFile) -> tuple[Drive, Diagnostic | None]:
+    """A DRIVE IN statement, and the warning for a decimal comma in its amount (or None)."""
+    amount = next(c for c in item.children if isinstance(c, Tree) and c.data == "amount")
+    value, comma = _amount(amount, source)
+    obj, at, unit, tool = (_name(t, source) for t in toks)
+    return Drive(obj, at, value, unit, tool, node_span(source, item)), comma
+
+
+def _name(tok: Token, source: SourceFile) -> Name:
+    return Name(str(tok), node_span(source, tok))
 
 
 def parse_file(path: Path) -> TaskFile:

@@ -20,11 +20,13 @@ import math
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from robolang.backends.bullet import BulletBackend
 from robolang.backends.quiet import quiet_stdout
+from robolang.kinematics.robot import Robot
 
 with quiet_stdout():
     import pybullet as p
@@ -61,22 +63,22 @@ class Probe:
     """A PyBullet copy of the cell for collision queries (see the module doc); close it after."""
 
     def __init__(self, cell: Cell, arm: str) -> None:
-        self.world = BulletBackend(cell)
-        self.arm = self.world.arms[arm]
-        self.c = self.world.client
+        self.backend = BulletBackend(cell)
+        self.arm = self.backend.arms[arm]
+        self.c = self.backend.client
         self.held: tuple[int, FloatArray] | None = None  # (body uid, tool ← object)
         self.ignore: set[int] = set()
         self._opening = math.nan  # the fingers' opening last set (nan: not yet)
 
     def close(self) -> None:
         """Disconnect."""
-        self.world.close()
+        self.backend.close()
 
     def place_objects(self, poses: Mapping[str, FloatArray]) -> None:
         """Put the movable objects at ``poses`` (solid frames)."""
         for name, pose in poses.items():
-            if name in self.world.dynamic:
-                self.world.place_body(name, pose)
+            if name in self.backend.dynamic:
+                self.backend.place_body(name, pose)
 
     def hold(self, name: str | None, tool_to_obj: FloatArray | None = None) -> None:
         """Carry object ``name`` (at ``tool_to_obj`` from the tool) in the checks, or nothing."""
@@ -84,7 +86,7 @@ class Probe:
             self.held = None
             return
         assert tool_to_obj is not None
-        self.held = (self.world.dynamic[name], tool_to_obj)
+        self.held = (self.backend.dynamic[name], tool_to_obj)
 
     def _set(self, q: FloatArray, opening: float) -> None:
         p.resetJointStatesMultiDof(self.arm.uid, self.arm.joints, [[float(v)] for v in q],
@@ -95,7 +97,7 @@ class Probe:
             self._opening = opening
         if self.held is not None:
             uid, rel = self.held
-            self.world.place_body(self.world.names[uid], self.arm.robot.fk(q) @ rel)
+            self.backend.place_body(self.backend.names[uid], self.arm.robot.fk(q) @ rel)
 
     def collides(self, q: FloatArray, opening: float, ignore: str | None = None,
                  margin: float = MARGIN) -> str | None:
@@ -106,13 +108,13 @@ class Probe:
         """
         self._set(q, opening)
         held = self.held[0] if self.held is not None else None
-        for uid, name in self.world.names.items():
+        for uid, name in self.backend.names.items():
             if uid == self.arm.uid or uid == held or name == ignore:
                 continue
             if p.getClosestPoints(self.arm.uid, uid, margin, physicsClientId=self.c):
                 return f"the arm would touch {name}"
             if held is not None and p.getClosestPoints(held, uid, margin / 2, physicsClientId=self.c):
-                return f"the held {self.world.names[held]} would touch {name}"
+                return f"the held {self.backend.names[held]} would touch {name}"
         return None
 
     def segment_clear(self, a: FloatArray, b: FloatArray, opening: float) -> str | None:
@@ -166,14 +168,8 @@ def _rrt_connect(probe: Probe, start: FloatArray, goal: FloatArray, opening: flo
     # set after the first random number breaks determinism across a process's plans — which is
     # what re-seeding each plan restores; the log is off.)
     ou.RNG.setSeed(SEED)
-    robot = probe.arm.robot
-    n = robot.dof
-    space = ob.RealVectorStateSpace(n)
-    bounds = ob.RealVectorBounds(n)
-    for i, j in enumerate(robot.joints):
-        bounds.setLow(i, float(j.lower))
-        bounds.setHigh(i, float(j.upper))
-    space.setBounds(bounds)
+    n = probe.arm.robot.dof
+    space, bounds = _joint_space(probe.arm.robot)
     setup = og.SimpleSetup(space)
     count = _Budget(budget)
 
@@ -216,6 +212,19 @@ def _rrt_connect(probe: Probe, start: FloatArray, goal: FloatArray, opening: flo
         del setup, space, bounds, a, b, info
         gc.collect()  # OMPL's bindings complain at exit about objects still alive
     raise PlanningError(why)
+
+
+def _joint_space(robot: Robot) -> tuple[Any, Any]:
+    """OMPL's space of the arm's joint values, bounded by its limits (and the bounds object)."""
+    from ompl import base as ob
+
+    space = ob.RealVectorStateSpace(robot.dof)
+    bounds = ob.RealVectorBounds(robot.dof)
+    for i, j in enumerate(robot.joints):
+        bounds.setLow(i, float(j.lower))
+        bounds.setHigh(i, float(j.upper))
+    space.setBounds(bounds)
+    return space, bounds
 
 
 def _states(path: object, n: int) -> list[FloatArray]:

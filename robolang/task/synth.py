@@ -27,8 +27,9 @@ from pathlib import Path
 
 import numpy as np
 
+from robolang import units
+from robolang.al.source_text import al_pose
 from robolang.diagnostics import Diagnostic, RobolangError, error
-from robolang.session.source_text import al_pose
 from robolang.source import Span
 from robolang.spatial.rotation import rot_z
 from robolang.spatial.types import FloatArray
@@ -191,8 +192,8 @@ class _Synth:
     def drive(self, st: Drive) -> None:
         """DRIVE IN: take the part at the feature and turn it clockwise until the torque is reached."""
         from robolang.al.prelude import UNIT_NAMES
-        from robolang.backends.thread import inside, of_body
         from robolang.units import TORQUE
+        from robolang.workcell.thread import inside, of_body
 
         x = self.world.obj(st.obj.text)
         if x is None:
@@ -224,7 +225,7 @@ class _Synth:
         name = f"drive{k}"
         self.frames.append((name, g.pick))
         opening = g.width + 2 * FINGER_CLEARANCE
-        limit_in_lb = limit / (0.0254 * 4.4482216152605)
+        limit_in_lb = limit / (units.unit("in").scale * units.unit("lbf").scale)
         needed = limit / hole[1].rate  # degrees past seating (the rate is N·m per degree)
         self.decisions.append(f"DRIVE IN {self.world.label(x.name)}: {_grasp_text(g)}; turn clockwise until "
                               f"|TORQUE(Z)| > {limit:.3f} N·m")
@@ -420,21 +421,9 @@ class _Synth:
         if not targets:
             raise self.fail("E928", f"there is no free place for {o.solid_name} on "
                             f"{self.world.objects[support].solid_name}", span)
-        chosen: tuple[FloatArray, Grasp] | None = None
-        rejected: list[str] = []
-        for target in targets:
-            found, rejected = self.grasps(obj, target)
-            if found:
-                chosen = (target, found[0])
-                others = found[1:]
-                break
-        if chosen is None:
-            detail = "; ".join(rejected) or "it has no pair of opposite vertical faces"
-            raise self.fail("E928", f"no grasp of {o.solid_name} works: {detail}", span)
-        target, g = chosen
+        target, g, others, rejected = self.choose_grasp(obj, targets, span)
         k = len(self.frames) // 2 + 1
         pick_name, place_name = f"pick{k}", f"place{k}"
-        opening = g.width + 2 * FINGER_CLEARANCE
         # the free motion, carrying the object
         rel = np.linalg.inv(g.pick) @ self.poses[obj]
         self.probe.place_objects(self.poses)
@@ -461,6 +450,25 @@ class _Synth:
         self.decisions.append(f"{title}: {grasp_text}; free motion {path.method}")
         self.body.append(f"{{ {title} }}")
         self.body.append(f"{{ {grasp_text}" + "".join(f";\n  {n}" for n in notes) + " }")
+        self.write_pick_and_place(obj, g, pick_name, place_name, via_names, path.method)
+        self.q = g.q["place_above"]
+        self.poses[obj] = target
+
+    def choose_grasp(self, obj: str, targets: list[FloatArray],
+                     span: Span) -> tuple[FloatArray, Grasp, list[Grasp], list[str]]:
+        """The first target with a grasp: it, the grasp, the other grasps there, and what was rejected."""
+        rejected: list[str] = []
+        for target in targets:
+            found, rejected = self.grasps(obj, target)
+            if found:
+                return target, found[0], found[1:], rejected
+        detail = "; ".join(rejected) or "it has no pair of opposite vertical faces"
+        raise self.fail("E928", f"no grasp of {self.world.objects[obj].solid_name} works: {detail}", span)
+
+    def write_pick_and_place(self, obj: str, g: Grasp, pick_name: str, place_name: str,
+                             via_names: list[str], method: str) -> None:
+        """The AL of one pick and place: open, approach, grasp (checked), carry, release, depart."""
+        opening = g.width + 2 * FINGER_CLEARANCE
         self.body.append(f"OPEN bhand TO {opening * 1000:.1f}*mm;")
         self.body.append(f"MOVE barm TO {pick_name} WITH APPROACH = {CLEARANCE_UP * 1000:.0f}*Z*mm;"
                          "  { careful approach from above }")
@@ -471,11 +479,9 @@ class _Synth:
         self.body.append(f"MOVE barm TO {place_name}{via}")
         self.body.append(f"     WITH DEPARTURE = {CLEARANCE_UP * 1000:.0f}*Z*mm"
                          f" WITH APPROACH = {CLEARANCE_UP * 1000:.0f}*Z*mm;"
-                         f"  {{ free motion: {path.method} }}")
+                         f"  {{ free motion: {method} }}")
         self.body.append(f"OPEN bhand TO {opening * 1000:.1f}*mm;")
         self.body.append(f"MOVE barm TO ⊗ + {CLEARANCE_UP * 1000:.0f}*Z*mm;  {{ careful departure }}")
-        self.q = g.q["place_above"]
-        self.poses[obj] = target
 
     def program(self) -> str:
         head = [f"{{ Synthesised by robolang from {self.task.source.name} for the cell '{self.cell.name}'. "

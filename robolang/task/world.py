@@ -1,4 +1,4 @@
-"""The world model of a task: the cell's GDP objects, their faces in the world, and relations.
+"""The task's world model: the cell's GDP objects, their faces in the world, and relations.
 
 An object is a cell body modelled in GDP: its boundary representation (in the solid's frame)
 and its pose. A *feature* is a face name (``Bloque1_cara3``) or an object's name (meaning its
@@ -13,9 +13,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from robolang.gdp.brep import BRep, Face, brep
 from robolang.spatial.types import FloatArray
 from robolang.workcell.cell import Cell
-from robolang.world.brep import BRep, Face, brep
 
 #: A face faces up (down) when its normal's z is above this (below minus this).
 UPRIGHT = 0.999

@@ -202,7 +202,7 @@ def test_a_signal_during_world_set_up_still_writes_the_report(
     def interrupted(*_args: object, **_kw: object) -> object:
         raise Interrupted(signum) if signum == 15 else KeyboardInterrupt
 
-    monkeypatch.setattr(run, "make_backend", interrupted)
+    monkeypatch.setattr(run, "make_backend", interrupted)  # robolang.runtime.run's, which execute() calls
     out = tmp_path / "r.json"
     assert cli.main(["run", TRANSFER, "--backend", "kinematic", "--report", str(out)]) == code
     doc = strict_json(out.read_text(encoding="utf-8"))
@@ -277,3 +277,22 @@ def test_an_unsafe_cache_is_not_read(tmp_path: Path, monkeypatch: pytest.MonkeyP
     folder.chmod(0o777)  # a folder others can write is no place for it either
     assert resources.private_cache_dir() is None
     assert resources.private_cache_file("fresh.cache") is None
+
+
+def test_arguments_that_do_not_parse_still_write_the_report(run_cli: Run, tmp_path: Path) -> None:
+    out = tmp_path / "r.json"
+    proc = run_cli("run", TRANSFER, "--backend", "kinematic", "--report", str(out), "--max-sim-time", "-inf",
+                   expect=2)
+    assert "argument --max-sim-time: expected one argument" in proc.stderr
+    doc = strict_json(out.read_text(encoding="utf-8"))
+    assert isinstance(doc, dict)
+    assert doc["status"] == "error" and doc["exit_code"] == 2 and doc["program"] == TRANSFER
+    assert doc["backend"] == "kinematic" and "--max-sim-time" in doc["message"]
+
+
+def test_replay_of_a_folder_is_bad_input_with_its_report(run_cli: Run, tmp_path: Path) -> None:
+    out = tmp_path / "r.json"
+    proc = run_cli("replay", str(tmp_path), "--backend", "kinematic", "--report", str(out), expect=2)
+    assert "it is a folder" in proc.stderr
+    doc = strict_json(out.read_text(encoding="utf-8"))
+    assert isinstance(doc, dict) and doc["status"] == "error" and "it is a folder" in doc["message"]

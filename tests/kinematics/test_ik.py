@@ -8,8 +8,9 @@ from hypothesis import assume, given, settings, strategies as st
 
 import robolang
 from robolang.kinematics.ik import Arm, ArmConfig, Elbow, IKStatus, Wrist
-from robolang.kinematics.ik.closed_form import PumaGeometry
+from robolang.kinematics.ik.closed_form import PUMA_CONFIGS, WRIST_EPS, PumaGeometry
 from robolang.kinematics.ik.numeric import solve_numeric
+from robolang.kinematics.ik.solve import solve_all_batch
 from robolang.kinematics.robot import Robot
 from robolang.spatial.homogeneous import t_rot_x, translation
 from tests.helpers import assert_pose_close, joint_vectors
@@ -30,6 +31,11 @@ def wrapped_diff(arm: Robot, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.abs(np.where(arm.revolute, (d + np.pi) % (2 * np.pi) - np.pi, d))
 
 
+def angle_gap(a: float, b: float) -> float:
+    """|a − b| modulo 2π."""
+    return abs((a - b + math.pi) % (2 * math.pi) - math.pi)
+
+
 def solutions_of(arm: Robot, t: np.ndarray) -> list:
     """Every closed-form solution: ``ik_all`` for 6-joint arms, ``ik(T).solutions`` otherwise."""
     return arm.ik_all(t) if arm.dof == 6 else list(arm.ik(t).solutions)
@@ -41,14 +47,16 @@ def puma_shoulder_r(q: np.ndarray) -> float:
             + GEOM.d4 * math.sin(q[1] + q[2]))
 
 
-def near_wrist_band(arm: Robot, q: np.ndarray) -> bool:
-    """0 < |sin θ5| < 1e-6 (but not a tiny exact singularity): see the xfail on the wrist band."""
-    return arm.dof == 6 and 1e-10 < abs(math.sin(q[4])) < 1e-6
+#: A magnitude in the near-singular bands, log-uniform in [1e-12, 1e-6], with either sign.
+band = st.builds(lambda u, sign: sign * 10.0**u, st.floats(-12, -6), st.sampled_from([-1.0, 1.0]))
 
 
-def near_shoulder_band(arm: Robot, q: np.ndarray) -> bool:
-    """Stanford arm with the boom within 1e-6 m of the z0 axis but not on it: see its xfail."""
-    return arm.name == "stanford" and 0 < abs(q[2] * math.sin(q[1])) < 1e-6
+def assert_ik_all_reproduces(arm: Robot, t: np.ndarray, tol: float = 1e-12) -> None:
+    """Every closed-form solution of ``t`` (and ``ik`` near each) gives back ``t`` to ``tol``."""
+    sols = solutions_of(arm, t)
+    assert sols
+    for s in sols:
+        assert_pose_close(arm.fk(s.q), t, tol)  # positions and the recomposed rotation
 
 
 def regular(arm: Robot, q: np.ndarray, eps: float = 1e-3) -> bool:
@@ -86,8 +94,6 @@ def nearest_equivalent_distance(arm: Robot, q: np.ndarray, ref: np.ndarray) -> f
 def test_every_solution_reproduces_the_pose(name: str, data: st.DataObject) -> None:
     arm = robolang.robot(name)
     q = data.draw(joint_vectors(arm, MARGIN), label="q")
-    assume(not near_wrist_band(arm, q))  # a known precision bug: see the xfail below
-    assume(not near_shoulder_band(arm, q))  # another: see test_almost_singular_stanford_shoulder
     t = arm.fk(q)
     sols = solutions_of(arm, t)
     assert sols, "a pose made by FK has at least one solution"
@@ -95,31 +101,39 @@ def test_every_solution_reproduces_the_pose(name: str, data: st.DataObject) -> N
         assert_pose_close(arm.fk(s.q), t, 1e-9)
 
 
-@pytest.mark.xfail(strict=True, reason="Stanford shoulder almost singular (boom 5e-10 m off the z0 axis, "
-                   "θ2 = 1e-9): the solver takes the boom as on the axis, returns θ2 = 0 and puts the "
-                   "tilt into θ5, which misses the pose by 1.0e-9 (found by the CI Hypothesis profile)")
 def test_almost_singular_stanford_shoulder_solution_reproduces_the_pose() -> None:
+    # the boom 5e-10 m off the z0 axis (θ2 = 1e-9): r² = 2.5e-19 is below the rounding of
+    # p_x² + p_y² − d2², so θ1, θ2 come out ~1e-8 off and the (then almost singular) wrist
+    # absorbs the tilt; it used to miss the pose by 1.0e-9 (found by the CI Hypothesis profile)
     arm = robolang.robot("stanford")
     q = np.array([0.0, 1e-9, 0.5, 0.0, 0.0, 0.0])
     t = arm.fk(q)
-    for s in solutions_of(arm, t):
-        assert_pose_close(arm.fk(s.q), t, 1e-9)
+    assert_ik_all_reproduces(arm, t)
+    res = arm.ik(t, near=q)
+    assert res.status is IKStatus.SINGULAR and res.q is not None
+    assert_pose_close(arm.fk(res.q), t, 1e-12)
+    assert res.q[2] == pytest.approx(0.5, abs=1e-12)  # d3 is well conditioned
 
 
-@pytest.mark.xfail(strict=True, reason="wrist almost singular (1e-9 < |sin θ5| < ~1e-7): the ZYZ "
-                   "extraction takes θ4 and θ6 from entries of size sin θ5, so θ4 + θ6 loses ~1e-16/sin θ5 "
-                   "and the returned q (status SINGULAR) misses the pose by up to ~1e-7")
 @pytest.mark.parametrize(("name", "q"), [
-    ("puma560", [0.0, 0.0, 1.0, 2.0, 1e-9, 0.3]),  # rotation off by 8.8e-8
+    ("puma560", [0.0, 0.0, 1.0, 2.0, 1e-9, 0.3]),  # the rotation used to be off by 8.8e-8
     ("puma560", [0.0, 0.0, 1.0, 2.0, 1e-8, 0.3]),  # off by 8.1e-9
+    ("puma560", [0.4, -0.7, 2.2, -1.0, -3e-12, 2.0]),
     ("stanford", [0.0, 30 * DEG, 0.3, 0.0, 1e-8, 0.0]),  # off by 3.0e-9
+    ("rs1", [0.2, 0.1, 0.05, 0.5, 1e-10, -0.5]),
 ])
 def test_almost_singular_wrist_solution_reproduces_the_pose(name: str, q: list[float]) -> None:
     arm = robolang.robot(name)
     t = arm.fk(q)
+    assert_ik_all_reproduces(arm, t)
     res = arm.ik(t, near=q)
+    assert res.status is IKStatus.SINGULAR, res.message  # |sin θ5| < 1e-6
     assert res.q is not None
-    assert_pose_close(arm.fk(res.q), t, 1e-9)
+    assert_pose_close(arm.fk(res.q), t, 1e-12)
+    # the solution is unique; θ4 and θ6 alone are conditioned like 1e-16/|sin θ5|, but the other
+    # joints and θ4 + θ6 (what the pose depends on at first order) are recovered to 1e-12
+    np.testing.assert_allclose(res.q[[0, 1, 2, 4]], np.array(q)[[0, 1, 2, 4]], rtol=0, atol=1e-12)
+    assert angle_gap(res.q[3] + res.q[5], q[3] + q[5]) < 1e-12
 
 
 @pytest.mark.parametrize("theta1", [2.0, -1.5, 0.9])
@@ -264,8 +278,7 @@ def test_puma_batched_ik_all(qs: list[np.ndarray]) -> None:
     # every valid solution reproduces its pose and is within the limits
     got = PUMA.fk(q.reshape(-1, 6)).reshape(n, 8, 4, 4)
     err = np.max(np.abs(got - ts[:, None]), axis=(2, 3))
-    band = np.array([near_wrist_band(PUMA, x) for x in q_in])  # known bug, see the xfail
-    assert np.max(np.where(valid & ~band[:, None], err, 0.0)) < 1e-9
+    assert np.max(np.where(valid, err, 0.0)) < 1e-9
     inside = (q >= PUMA.lower - 1e-9) & (q <= PUMA.upper + 1e-9)
     assert inside.all(axis=-1)[valid].all()
     # the original q (modulo 2π) is among the valid ones, regular poses only
@@ -275,14 +288,13 @@ def test_puma_batched_ik_all(qs: list[np.ndarray]) -> None:
     assert found[keep].all()
 
 
-def _batch_vs_single(ts: np.ndarray, strict: bool = False) -> None:
-    """Batched ``ik_all`` equals the single-pose one (pure-Python PUMA path) pose by pose.
+def _batch_vs_single(ts: np.ndarray) -> None:
+    """Batched ``ik_all`` equals the single-pose one (pure-Python PUMA path) pose by pose, to 1e-12.
 
-    Unless ``strict``: a joint exactly halfway (±π) from the reference the wrapping goes toward
-    (the ready posture) may come out as either equivalent (see the xfails below), and θ4/θ6
-    get a tolerance scaled by their conditioning near the wrist singularity.
+    Every joint, θ4 and θ6 near the wrist singularity included (the two paths build ³R₆ bit for
+    bit alike), and every branch: a joint exactly π from the reference the wrapping goes toward
+    (a tie) comes out on the same side from both.
     """
-    ref = PUMA.posture("ready")
     qb, valid = PUMA.ik_all(ts)
     for i, t in enumerate(ts):
         single = PUMA.ik_all(t)
@@ -291,45 +303,55 @@ def _batch_vs_single(ts: np.ndarray, strict: bool = False) -> None:
         qs = np.array([s.q for s in single])
         ok = np.array([s.within_limits for s in single])
         np.testing.assert_array_equal(ok, valid[i])
-        # same branch order (PUMA_CONFIGS): the valid branches are wrapped the same way (toward
-        # the ready posture); an out-of-range branch has no canonical value, so modulo 2π
-        exact = np.broadcast_to(ok[:, None], qs.shape).copy()
-        if not strict:
-            exact &= np.abs(np.abs(qb[i] - ref) - np.pi) > 1e-9
-        # 1e-12, except θ4 and θ6 near the wrist singularity: there each is conditioned like
-        # 1/|sin θ5| (only the pose is well defined), so the two float paths differ by ~4e-16/|sin θ5|
-        tol = np.full(qs.shape, 1e-12)
-        s5 = np.abs(np.sin(qb[i][:, 4]))
-        if not strict:
-            tol[:, [3, 5]] = np.maximum(1e-12, 1e-14 / np.maximum(s5, 1e-300))[:, None]
+        # same branch order (PUMA_CONFIGS), wrapped the same way (toward the ready posture)
         diff = np.abs(qs - qb[i])
-        assert np.all(diff[exact] <= tol[exact]), f"single − batched:\n{qs - qb[i]}"
-        assert np.all(wrapped_diff(PUMA, qs, qb[i]) <= tol)
+        assert np.all(diff <= 1e-12), f"single − batched:\n{qs - qb[i]}"
+        # and the recomposed poses agree (positions and rotations)
+        assert_pose_close(PUMA.fk(qs), PUMA.fk(qb[i]), 1e-12)
 
 
 @settings(max_examples=40)
 @given(qs=st.lists(joint_vectors(PUMA, MARGIN), min_size=1, max_size=8))
 def test_puma_batched_equals_single_pose_solver(qs: list[np.ndarray]) -> None:
-    qs = [x for x in qs if not near_wrist_band(PUMA, x)]  # known bug, see the xfail below
-    assume(qs)
     _batch_vs_single(PUMA.fk(np.array(qs)))
 
 
-@pytest.mark.xfail(strict=True, reason="PUMA batched vs single-pose solver differ by 2.4e-7 (not "
-                   "1e-12) when |sin θ5| ≈ WRIST_EPS = 1e-9: rounding puts one path on the singular "
-                   "branch (θ4 = 0) and the other on the ill-conditioned regular one")
 def test_puma_batched_equals_single_pose_solver_at_the_wrist_threshold() -> None:
-    q = np.array([-2.75, 0.0, 0.55859375, 0.0, 1e-9, 0.0])  # found by Hypothesis
-    _batch_vs_single(PUMA.fk(q)[None], strict=True)
+    # |sin θ5| = 1e-9, the old threshold: one path used to take the singular branch (θ4 = 0) and
+    # the other the regular one, 2.4e-7 apart (found by Hypothesis)
+    q = np.array([-2.75, 0.0, 0.55859375, 0.0, 1e-9, 0.0])
+    _batch_vs_single(PUMA.fk(q)[None])
 
 
-@pytest.mark.xfail(strict=True, reason="PUMA batched vs single-pose ik_all: a valid solution whose "
-                   "θ6 is exactly ±π (the tie of the wrapping toward the ready posture's θ6 = 0) comes "
-                   "out +π from one path and −π from the other (360° apart on joint 6)")
 def test_puma_batched_equals_single_pose_solver_at_a_wrapping_tie() -> None:
-    # q6 = 0 with θ5 < 0: the NOFLIP branch has θ6 = 0 + π; found by Hypothesis
-    ts = PUMA.fk(np.array([[0.0] * 6, [0.0, -2.0, 0.0, 2.5, -1.0, 0.0]]))
-    _batch_vs_single(ts[1:], strict=True)
+    # q6 = 0 with θ5 < 0: the NOFLIP branch has θ6 = 0 + π, exactly π from the ready posture's
+    # θ6 = 0; it used to come out +π from one path and −π from the other (found by Hypothesis)
+    ts = PUMA.fk(np.array([[0.0, -2.0, 0.0, 2.5, -1.0, 0.0]]))
+    _batch_vs_single(ts)
+    noflip = PUMA.ik_all(ts[0])[0]  # q is RIGHTY,ABOVE,FLIP; this is its NOFLIP twin
+    assert noflip.config == ArmConfig(Arm.RIGHTY, Elbow.ABOVE, Wrist.NOFLIP)
+    assert noflip.within_limits
+    assert noflip.q[5] == pytest.approx(math.pi, abs=1e-12)  # a tie goes to ref + π
+
+
+@pytest.mark.parametrize(("q6", "near6", "expected6"), [
+    (200, 20, 200),     # 200° and −160° are both 180° from near: the one above near
+    (-160, 20, 200),    # the same pose given the other way round: the same answer
+    (100, -80, 100),
+    (-260, -80, 100),
+])
+def test_puma_wrapping_tie_goes_to_the_side_above_near(q6: float, near6: float, expected6: float) -> None:
+    q = np.array([0.3, -0.8, 2.5, 0.4, 0.5, q6 * DEG])
+    near = q.copy()
+    near[5] = near6 * DEG
+    res = PUMA.ik(PUMA.fk(q), PUMA.config_of(q), near=near)
+    assert res.status is IKStatus.OK, res.message
+    assert res.q is not None
+    assert res.q[5] == pytest.approx(expected6 * DEG, abs=1e-9)
+    q_all, valid = solve_all_batch(PUMA, PUMA.fk(q)[None], near)
+    k = PUMA_CONFIGS.index(PUMA.config_of(q))
+    assert valid[0, k]
+    assert q_all[0, k, 5] == pytest.approx(expected6 * DEG, abs=1e-9)
 
 
 @pytest.mark.parametrize("q_deg", [
@@ -344,6 +366,89 @@ def test_puma_batched_equals_single_pose_solver_at_a_wrapping_tie() -> None:
 def test_puma_batched_equals_single_pose_solver_at_special_poses(q_deg: list[float]) -> None:
     q = np.array(q_deg) * DEG
     _batch_vs_single(PUMA.fk(q)[None])
+
+
+# ------------------------------------------------------------------------------ near-singular bands
+
+
+@settings(max_examples=60)
+@given(q=joint_vectors(PUMA, MARGIN), s5=band, upside=st.booleans(), near=joint_vectors(PUMA, 0.0))
+def test_puma_inside_the_wrist_band(q: np.ndarray, s5: float, upside: bool, near: np.ndarray) -> None:
+    """|sin θ5| in [1e-12, 1e-6], cos θ5 > 0 or < 0: FK(IK(T)) = T to 1e-12 and single = batched."""
+    q = q.copy()
+    q[4] = math.copysign(math.pi, s5) - s5 if upside else s5  # θ5 = ±π ∓ ε: FK ignores the range
+    t = PUMA.fk(q)
+    assert_ik_all_reproduces(PUMA, t)
+    _batch_vs_single(t[None])
+    for ref in (q, near):
+        res = PUMA.ik(t, near=ref)
+        if res.q is not None:  # θ5 ≈ ±π is outside joint 5's range: possibly no valid solution
+            assert_pose_close(PUMA.fk(res.q), t, 1e-12)
+    if not upside:  # q itself is valid: the nearest solution is q, θ4 + θ6 to 1e-12
+        res = PUMA.ik(t, PUMA.config_of(q), near=q)
+        assert res.status is IKStatus.SINGULAR, res.message
+        assert res.q is not None
+        np.testing.assert_allclose(res.q[[0, 1, 2, 4]], q[[0, 1, 2, 4]], rtol=0, atol=1e-9)
+        assert angle_gap(res.q[3] + res.q[5], q[3] + q[5]) < 1e-9
+
+
+@settings(max_examples=40)
+@given(qs=st.lists(st.tuples(joint_vectors(PUMA, MARGIN), band), min_size=2, max_size=8))
+def test_puma_batched_equals_single_pose_solver_inside_the_wrist_band(
+        qs: list[tuple[np.ndarray, float]]) -> None:
+    q = np.array([x for x, _ in qs])
+    q[:, 4] = [s5 for _, s5 in qs]
+    _batch_vs_single(PUMA.fk(q))
+
+
+@pytest.mark.parametrize("name", ["stanford", "rs1"])
+@settings(max_examples=40)
+@given(data=st.data(), s5=band)
+def test_inside_the_wrist_band(name: str, data: st.DataObject, s5: float) -> None:
+    arm = robolang.robot(name)
+    q = data.draw(joint_vectors(arm, MARGIN), label="q")
+    q[4] = s5
+    t = arm.fk(q)
+    assert_ik_all_reproduces(arm, t)
+    res = arm.ik(t, near=q)
+    assert res.status is IKStatus.SINGULAR, res.message
+    assert res.q is not None
+    assert_pose_close(arm.fk(res.q), t, 1e-12)
+
+
+@settings(max_examples=60)
+@given(q=joint_vectors(robolang.robot("stanford"), MARGIN), offset=band,
+       s5=st.one_of(st.none(), band))
+def test_stanford_inside_the_shoulder_band(q: np.ndarray, offset: float, s5: float | None) -> None:
+    """The boom within [1e-12, 1e-6] m of the z0 axis, the wrist regular or in its band too."""
+    arm = robolang.robot("stanford")
+    q = q.copy()
+    q[1] = math.asin(offset / q[2])  # r = d3·sin θ2 = offset
+    if s5 is not None:
+        q[4] = s5
+    t = arm.fk(q)
+    assert_ik_all_reproduces(arm, t)
+    res = arm.ik(t, near=q)
+    assert res.status is IKStatus.SINGULAR, res.message  # the shoulder, |r| < 1e-6
+    assert res.q is not None
+    assert_pose_close(arm.fk(res.q), t, 1e-12)
+    assert res.q[2] == pytest.approx(q[2], abs=1e-12)  # d3 is well conditioned
+
+
+def test_exactly_singular_wrist_keeps_theta4_and_near_it_the_exact_one_is_returned() -> None:
+    q = np.array([0.3, -0.8, 2.5, 0.4, 0.0, 0.2])
+    near = q.copy()
+    near[3] = 1.0
+    res = PUMA.ik(PUMA.fk(q), near=near)
+    assert res.q is not None
+    assert res.q[3] == pytest.approx(1.0, abs=1e-12)  # θ5 = 0: θ4 kept where it is
+    # |sin θ5| = 1e-11 ≫ WRIST_EPS: the one θ4 that reproduces the pose, whatever near says
+    q[4] = 1e-11
+    assert 1e-11 > 10 * WRIST_EPS
+    res = PUMA.ik(PUMA.fk(q), near=near)
+    assert res.status is IKStatus.SINGULAR and res.q is not None
+    assert_pose_close(PUMA.fk(res.q), PUMA.fk(q), 1e-12)
+    assert angle_gap(res.q[3], 0.4) < 1e-3  # ill-conditioned (~1e-16/1e-11)
 
 
 # ------------------------------------------------------------------------------ 4. reasons

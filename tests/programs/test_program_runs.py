@@ -12,8 +12,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from robolang.app import DEFAULT_CELLS, check_for_run
 from robolang.runtime.executor import RunOptions, RunResult
-from robolang.runtime.run import DEFAULT_CELLS, check_for_run, execute
+from robolang.runtime.run import execute
 from robolang.workcell.cell import load_cell
 from tests.conftest import REPO
 from tests.helpers import assert_matches_golden

@@ -12,9 +12,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from robolang.app import check_for_run
 from robolang.recording.reader import read
 from robolang.runtime.executor import RunOptions
-from robolang.runtime.run import check_for_run, execute
+from robolang.runtime.run import execute
 from robolang.workcell.cell import load_cell
 
 RERUN = Path(sys.executable).parent / "rerun"

@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from robolang.app import run_file
 from robolang.runtime.executor import RunOptions
-from robolang.runtime.run import run_file
 from robolang.session.session import Session, SessionError
 from tests.helpers import assert_pose_close
 

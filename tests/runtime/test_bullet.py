@@ -8,8 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from robolang.app import check_for_run
 from robolang.runtime.executor import RunOptions, RunResult
-from robolang.runtime.run import check_for_run, execute
+from robolang.runtime.run import execute
 from robolang.units import INCH, OUNCE_FORCE
 from robolang.workcell.cell import Cell, load_cell
 from tests.conftest import REPO

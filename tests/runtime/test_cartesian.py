@@ -46,7 +46,9 @@ def test_the_tool_follows_the_line_within_the_limits(a: tuple[float, float, floa
         p = pose[:3, 3]
         s = float(np.clip(np.dot(p - p0, seg) / max(np.dot(seg, seg), 1e-12), 0, 1))
         assert np.linalg.norm(p - (p0 + s * seg)) < 0.5e-3  # within half a millimetre of the line
-    # 1e-7: the IK's known precision right at the wrist singularity (see tests/kinematics xfails)
+    # 1e-7: not the IK (it reproduces a pose to ~1e-15, near the wrist singularity too, see
+    # tests/kinematics) but the last sample's target interpolate(start, end, 1), whose slerp
+    # (axis_angle's acos of the trace) loses a turn below ~1.5e-8 rad: off by up to ~2e-8
     np.testing.assert_allclose(poses[-1], end, atol=1e-7)
     vmax, _ = sampled_extremes(traj, 1e-3)
     assert np.all(vmax <= LIMITS.velocity * (1 + 1e-6))

@@ -114,8 +114,9 @@ def test_force_frame_in_hand_turns_with_the_hand(tmp_path: Path) -> None:
 
 
 def test_a_cell_s_named_frames_are_predeclared_frame_variables(tmp_path: Path) -> None:
+    from robolang.app import check_for_run
     from robolang.runtime.executor import RunOptions
-    from robolang.runtime.run import check_for_run, execute
+    from robolang.runtime.run import execute
 
     cell = load_cell("tornillo")
     np.testing.assert_allclose(cell.frames["taladro_bloque"][:3, 3], np.array([18, 15, 3]) * INCH)

@@ -11,9 +11,9 @@ from pathlib import Path
 import pytest
 
 from robolang.diagnostics import RobolangError
+from robolang.gdp.gdp import build_text
 from robolang.source import SourceFile
 from robolang.task.language import parse
-from robolang.world.gdp import build_text
 from tests.conftest import REPO
 
 DRIVE = 'WORLD "tornillo_tarea";\nDRIVE IN tornillo AT cabeza SUCH THAT TORQUE IS EQ {} IN_LBS USING d;\n'

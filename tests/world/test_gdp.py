@@ -8,8 +8,8 @@ from pathlib import Path
 import pytest
 
 from robolang.diagnostics import RobolangError
-from robolang.world.brep import brep
-from robolang.world.gdp import build_file, build_text
+from robolang.gdp.brep import brep
+from robolang.gdp.gdp import build_file, build_text
 from tests.conftest import REPO
 
 SEED_TORNILLO = """Tornillo: PROCEDURE(long_punta, radio_punta,ncaras_punta, longitud_cabeza, radio_cabeza,

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from robolang.world import solids as sd
-from robolang.world.brep import brep
-from robolang.world.mass import mass_properties
+from robolang.gdp import solids as sd
+from robolang.gdp.brep import brep
+from robolang.gdp.mass import mass_properties
 
 sizes = st.floats(0.01, 0.2)
 

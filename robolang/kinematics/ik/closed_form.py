@@ -12,6 +12,7 @@ wrist whose rows have α = (−90°, 90°, 0), ``³R₆ = R_z,θ4 · R_y,θ5 · 
 the Euler ZYZ angles of ``³R₆ = ⁰R₃ᵀ · ⁰R₆`` and come in two branches, NOFLIP (θ5 ≥ 0) and
 FLIP (θ5 → −θ5, θ4 and θ6 turned by π). At θ5 = 0 only θ4 + θ6 is defined; the solvers
 return θ4 = 0 there and the solve step moves θ4 to the current value (a singular pose).
+Near it θ6 is taken from the well-conditioned θ4 ± θ6 (see :func:`wrist_zyz`).
 """
 
 from __future__ import annotations
@@ -30,8 +31,19 @@ from robolang.spatial.types import FloatArray
 DEG = math.pi / 180
 #: Tolerance on the geometric existence tests (cos of the elbow angle, squared radii).
 REACH_EPS = 1e-10
-#: Below this |sin θ5| the wrist is singular.
-WRIST_EPS = 1e-9
+#: At or below this |sin θ5| (the computed √(r13² + r23²) of ³R₆) the wrist is taken as singular:
+#: θ4 = 0 is returned (``solve`` then keeps the current θ4) and θ6 takes θ4 ± θ6. The pose
+#: then misses by at most 2·WRIST_EPS (the θ4 dropped moves the tool by ~|sin θ5|·|Δθ4|), and
+#: an exactly singular pose's rounding noise (~1e-15) stays well below it.
+WRIST_EPS = 1e-13
+#: Below this |sin θ5| θ6 is taken from the well-conditioned θ4 + θ6 (cos θ5 > 0) or θ6 − θ4
+#: (cos θ5 < 0) minus/plus θ4, not from r31, r32, whose size is sin θ5 (see :func:`wrist_zyz`).
+WRIST_SPLIT = 0.1
+#: Wrapping into a joint's range picks the 2π-equivalent nearest to the reference plus this:
+#: of two equivalents exactly π either side of the reference (a tie, which rounding would break
+#: either way) the one above it, reference + π, is taken, the same in every path (the decision
+#: boundary moves to reference + π + TIE_BIAS, a value no natural pose lands on).
+TIE_BIAS = 3e-10
 
 
 class StructureError(ValueError):
@@ -77,16 +89,24 @@ def spherical_wrist_rows(rows: tuple[DHRow, ...]) -> bool:
 
 
 def wrist_zyz(r36: FloatArray) -> tuple[FloatArray, FloatArray]:
-    """Both wrist branches of ``³R₆`` (…, 3, 3): arrays (…, 2, 3) of (θ4, θ5, θ6)."""
+    """Both wrist branches of ``³R₆`` (…, 3, 3): arrays (…, 2, 3) of (θ4, θ5, θ6).
+
+    ``θ5 = atan2(√(r13² + r23²), r33)`` and ``θ4 = atan2(r23, r13)``. Away from the singularity
+    ``θ6 = atan2(r32, −r31)``; with |sin θ5| ≤ WRIST_SPLIT those entries are of size sin θ5
+    and carry the rounding of ³R₆ divided by it, so θ6 comes from the 2×2 block instead:
+    ``r21 − r12 = (1 + c5)·sin(θ4 + θ6)``, ``r11 + r22 = (1 + c5)·cos(θ4 + θ6)`` (cos θ5 > 0),
+    ``r12 + r21 = (1 − c5)·sin(θ6 − θ4)``, ``r22 − r11 = (1 − c5)·cos(θ6 − θ4)`` (cos θ5 < 0).
+    θ4's own error (rounding / sin θ5) is then compensated by θ6 and moves the tool by the
+    rounding only. At |sin θ5| ≤ WRIST_EPS θ4 = 0 (only θ4 ± θ6 is defined).
+    """
     v02, v12, v22 = r36[..., 0, 2], r36[..., 1, 2], r36[..., 2, 2]
-    s5 = np.hypot(v02, v12)
+    v00, v01, v10, v11 = r36[..., 0, 0], r36[..., 0, 1], r36[..., 1, 0], r36[..., 1, 1]
+    s5 = np.sqrt(v02 * v02 + v12 * v12)
     t5 = np.arctan2(s5, v22)
-    regular = s5 > WRIST_EPS
-    t4 = np.where(regular, np.arctan2(v12, v02), 0.0)
-    # singular: θ5 = 0 gives R_z(θ4 + θ6); θ5 = π gives R_z(θ4 − θ6)·diag(−1, 1, −1)
-    t6_singular = np.where(v22 > 0, np.arctan2(r36[..., 1, 0], r36[..., 0, 0]),
-                           np.arctan2(r36[..., 1, 0], r36[..., 1, 1]))
-    t6 = np.where(regular, np.arctan2(r36[..., 2, 1], -r36[..., 2, 0]), t6_singular)
+    t4 = np.where(s5 > WRIST_EPS, np.arctan2(v12, v02), 0.0)
+    t6_split = _wrap_pi(np.where(v22 > 0, np.arctan2(v10 - v01, v00 + v11) - t4,
+                                 t4 + np.arctan2(v01 + v10, v11 - v00)))
+    t6 = np.where(s5 > WRIST_SPLIT, np.arctan2(r36[..., 2, 1], -r36[..., 2, 0]), t6_split)
     noflip = np.stack([t4, t5, t6], axis=-1)
     flip = np.stack([_wrap_pi(t4 + np.pi), -t5, _wrap_pi(t6 + np.pi)], axis=-1)
     # at θ5 = 0 both branches are the same pose; keep them distinct in θ4/θ6 only
@@ -138,57 +158,91 @@ PUMA_CONFIGS = tuple(
 )
 
 
-def puma_batch(g: PumaGeometry, tf: FloatArray) -> Candidates:
+# Written out in full on purpose: one pass of array arithmetic per branch is what reaches the
+# batched IK target (≥ 300k poses/s); helper functions would copy the (N,) arrays between them.
+def puma_batch(g: PumaGeometry, tf: FloatArray) -> Candidates:  # noqa: PLR0915
     """All 8 PUMA branches (RIGHTY/LEFTY × ABOVE/BELOW × NOFLIP/FLIP) for poses (N, 4, 4).
 
-    The equations of :func:`puma_fast.puma_wrapped`, one (N,) array per scalar: the wrist needs
+    The equations of :func:`puma_fast.puma_wrapped`, one (N,) array per scalar and the same
+    operations in the same order (so ³R₆ is bit for bit the single-pose one): the wrist needs
     only six entries of ³R₆ per branch, so they are computed alone (building the (N, 2, 2, 3, 3)
-    matrices and reading them back cost three quarters of the time).
+    matrices and reading them back cost three quarters of the time); the four more that the
+    near-singular wrist needs are computed for those poses only.
     """
     n = tf.shape[0]
     r0 = [np.ascontiguousarray(tf[:, 0, j]) for j in range(3)]
     r1 = [np.ascontiguousarray(tf[:, 1, j]) for j in range(3)]
     r2 = [np.ascontiguousarray(tf[:, 2, j]) for j in range(3)]
+    d2, a2, a3, d4, big_l = g.d2, g.a2, g.a3, g.d4, g.forearm
     px = tf[:, 0, 3] - g.d6 * r0[2]
     py = tf[:, 1, 3] - g.d6 * r1[2]
     pz = tf[:, 2, 3] - g.d6 * r2[2] - g.d1
-    rho2 = px * px + py * py - g.d2 * g.d2
+    rho2 = px * px + py * py - d2 * d2
     rmag = np.sqrt(np.maximum(rho2, 0.0))
-    big_l = g.forearm
     w = -pz
-    cos_phi = (rmag * rmag + w * w - g.a2 * g.a2 - big_l * big_l) / (2 * g.a2 * big_l)
+    q2 = rmag * rmag + w * w
+    cos_phi = (q2 - a2 * a2 - big_l * big_l) / (2 * a2 * big_l)
     exists = (rho2 >= -REACH_EPS) & (np.abs(cos_phi) <= 1 + REACH_EPS)
-    phi_mag = np.arccos(np.clip(cos_phi, -1.0, 1.0))
+    c = np.clip(cos_phi, -1.0, 1.0)
+    phi_mag = np.arccos(c)
+    s_mag = np.sqrt((1.0 - c) * (1.0 + c))
+    beta = np.arctan2(big_l * s_mag, a2 + big_l * c)
+    x_el, y_el = big_l + a2 * c, a2 * s_mag  # e(θ23): see puma_fast.puma_wrapped
+    q2b2 = q2 * (x_el * x_el + y_el * y_el)
+    flat = ~(q2b2 > 0)
+    if flat.any():  # the wrist centre on the shoulder (unreachable): any finite value
+        q2b2 = np.where(flat, 1.0, q2b2)
+    inv = 1.0 / (big_l * np.sqrt(q2b2))
+    ka, kd = a3 * inv, d4 * inv
+    rx, ry, wx, wy = rmag * x_el, rmag * y_el, w * x_el, w * y_el
+    e_up, e_dn, f_up, f_dn = rx - wy, rx + wy, wx + ry, wx - ry
+    above = (e_up * ka, e_up * kd, f_up * ka, f_up * kd)
+    below = (e_dn * ka, e_dn * kd, f_dn * ka, f_dn * kd)
+    den1 = rmag * rmag + d2 * d2
+    no_offset = ~(den1 > 0)
+    if no_offset.any():  # no shoulder offset and the wrist on z0 (θ1 arbitrary)
+        den1 = np.where(no_offset, 1.0, den1)
+    inv1 = 1.0 / den1
+    pr, pd, qr, qd = px * rmag, py * d2, py * rmag, px * d2
     base_angle = np.arctan2(py, px)
     q = np.empty((n, 2, 2, 2, 6))
     for ai, arm in enumerate((1.0, -1.0)):  # RIGHTY, LEFTY
         r = -arm * rmag
-        t1 = base_angle - np.arctan2(g.d2, r)
-        c1, s1 = np.cos(t1), np.sin(t1)
+        t1 = base_angle - np.arctan2(d2, r)
+        c1 = (pd - arm * pr) * inv1
+        s1 = (-arm * qr - qd) * inv1
+        if no_offset.any():
+            c1 = np.where(no_offset, np.cos(t1), c1)
+            s1 = np.where(no_offset, np.sin(t1), s1)
         u0 = [c1 * r0[j] + s1 * r1[j] for j in range(3)]
-        u1 = [c1 * r1[j] - s1 * r0[j] for j in range(3)]
+        u12 = c1 * r1[2] - s1 * r0[2]
         plane = np.arctan2(w, r)
         t1w = _wrap_pi(t1)
-        for ei, elbow in enumerate((1.0, -1.0)):  # ABOVE, BELOW
-            phi = (-elbow * arm) * phi_mag
-            t3 = phi + g.gamma
-            t2 = plane - np.arctan2(big_l * np.sin(phi), g.a2 + big_l * np.cos(phi))
-            t23 = t2 + t3
-            c23, s23 = np.cos(t23), np.sin(t23)
+        for ei, (sgn, (ea, ed, fa, fd)) in enumerate(((-arm, above), (arm, below))):  # ABOVE, BELOW
+            t3 = sgn * phi_mag + g.gamma
+            t2 = plane - sgn * beta
+            c23 = -arm * ea - fd
+            s23 = fa - arm * ed
             v02 = c23 * u0[2] - s23 * r2[2]
-            v12 = u1[2]
+            v12 = u12
             v22 = s23 * u0[2] + c23 * r2[2]
-            s5 = np.hypot(v02, v12)
+            s5 = np.sqrt(v02 * v02 + v12 * v12)
             t5 = np.arctan2(s5, v22)
-            regular = s5 > WRIST_EPS
             t4 = np.arctan2(v12, v02)
             t6 = np.arctan2(s23 * u0[1] + c23 * r2[1], -(s23 * u0[0] + c23 * r2[0]))
-            if not regular.all():  # θ5 = 0 or π: only θ4 ± θ6 is defined; θ4 = 0
-                odd = ~regular
-                v00 = c23[odd] * u0[0][odd] - s23[odd] * r2[0][odd]
-                t4[odd] = 0.0
-                t6[odd] = np.where(v22[odd] > 0, np.arctan2(u1[0][odd], v00),
-                                   np.arctan2(u1[0][odd], u1[1][odd]))
+            odd = np.flatnonzero(s5 <= WRIST_SPLIT)
+            if odd.size:  # near the wrist singularity: θ6 from the well-conditioned θ4 ± θ6
+                ck, sk = c23[odd], s23[odd]
+                v00 = ck * u0[0][odd] - sk * r2[0][odd]
+                v01 = ck * u0[1][odd] - sk * r2[1][odd]
+                c1k, s1k = c1[odd], s1[odd]
+                v10 = c1k * r1[0][odd] - s1k * r0[0][odd]
+                v11 = c1k * r1[1][odd] - s1k * r0[1][odd]
+                t4k = np.where(s5[odd] > WRIST_EPS, t4[odd], 0.0)
+                t6k = np.where(v22[odd] > 0, np.arctan2(v10 - v01, v00 + v11) - t4k,
+                               t4k + np.arctan2(v01 + v10, v11 - v00))
+                t4[odd] = t4k
+                t6[odd] = _wrap_pi(t6k)
             out = q[:, ai, ei]
             out[:, :, 0] = t1w[:, None]
             out[:, :, 1] = _wrap_pi(t2)[:, None]

@@ -51,7 +51,7 @@ def _wrap_one(x: float, lo: float, hi: float, ref: float) -> float | None:
     k_max = math.floor((hi + LIMIT_EPS - x) / TWO_PI)
     if k_min > k_max:
         return None
-    k = min(max(round((ref - x) / TWO_PI), k_min), k_max)
+    k = min(max(round((ref + cf.TIE_BIAS - x) / TWO_PI), k_min), k_max)  # a tie: ref + π
     return x + TWO_PI * k
 
 
@@ -79,7 +79,10 @@ def _joint_table(robot: Robot) -> list[tuple[float, float, tuple[float, ...] | N
 
 def _wrap_fast(q: tuple[float, ...] | list[float], table: list[tuple[float, float,
                tuple[float, ...] | None]], ref: list[float]) -> tuple[list[float], bool, float]:
-    """Wrap principal angles into range nearest ``ref``: (values, all inside, distance²)."""
+    """Wrap principal angles into range nearest ``ref``: (values, all inside, distance²).
+
+    Nearest to ``ref + TIE_BIAS``: a tie (π from ``ref``) goes to ``ref + π`` (see ``cf.TIE_BIAS``).
+    """
     out = []
     inside = True
     dist = 0.0
@@ -90,10 +93,11 @@ def _wrap_fast(q: tuple[float, ...] | list[float], table: list[tuple[float, floa
         else:
             best = None
             best_d = 0.0
+            rb = r + cf.TIE_BIAS
             for s in shifts:
                 v = x + s
                 if lo <= v <= hi:
-                    d = abs(v - r)
+                    d = abs(v - rb)
                     if best is None or d < best_d:
                         best, best_d = v, d
             if best is None:
@@ -340,12 +344,21 @@ def solve_all(robot: Robot, target: FloatArray) -> list[IKSolution]:
 def _select(robot: Robot, tf: FloatArray, ref: FloatArray, config: ArmConfig | None,
             sols: list[IKSolution], wrapped_all: list[tuple[FloatArray, ArmConfig, bool, float]],
             position_only: bool) -> IKResult:
-    """The solution the policy picks (see the module doc), or why there is none."""
+    """The solution the policy picks (see the module doc), or why there is none.
+
+    Raises ValueError if ``ref`` (``near``) has a non-finite value, or values so large that
+    the distances to it overflow: no solution is then nearer than another.
+    """
+    if not np.isfinite(ref).all():
+        raise ValueError(f"near must be finite joint values, not {', '.join(f'{v:g}' for v in ref)}")
     wanted = [w for w in wrapped_all if config is None or config.matches(w[1])]
     ok = [w for w in wanted if w[2]]
     if not ok:
         return IKResult(IKStatus.JOINT_LIMIT, None, None,
                         _limit_message(robot, wanted, config, len(wrapped_all)), tuple(sols))
+    if not all(math.isfinite(w[3]) for w in ok):
+        raise ValueError(f"near ({', '.join(f'{v:g}' for v in ref)}) is too far from the joint "
+                         "ranges to tell which solution is nearest")
     q_best, cfg_best, _, _ = min(ok, key=lambda w: w[3])
     return _finish(robot, tf, q_best, cfg_best, ref, tuple(sols), position_only)
 
@@ -439,7 +452,8 @@ def wrap_principal_batch(q: FloatArray, robot: Robot, ref: FloatArray) -> tuple[
     ``q`` (…, n) is changed in place; returns it and a mask (…) of the rows whose every joint is
     within its range. Per joint, only the 2π shifts of :func:`_joint_table` can land a
     principal angle in range, so a joint with one shift (most of them) is a range test and the
-    others pick the nearest of two or three. Invalid rows keep their principal values, as the
+    others pick the nearest of two or three (to ``ref + TIE_BIAS``, as the single-pose path:
+    a tie π from ``ref`` goes to ``ref + π``). Invalid rows keep their principal values, as the
     single-pose path does.
     """
     inside = np.ones(q.shape[:-1], dtype=bool)
@@ -450,9 +464,10 @@ def wrap_principal_batch(q: FloatArray, robot: Robot, ref: FloatArray) -> tuple[
             continue
         best = x.copy()
         best_d = np.full(x.shape, np.inf)
+        rb = float(ref[j]) + cf.TIE_BIAS
         for s in shifts:
             v = x + s
-            d = np.abs(v - float(ref[j]))
+            d = np.abs(v - rb)
             d[(v < lo) | (v > hi)] = np.inf
             better = d < best_d
             np.copyto(best, v, where=better)

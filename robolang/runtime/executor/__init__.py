@@ -22,7 +22,6 @@ clock and the tasks), ``dispatch`` (the statement table), the handlers by concer
 ``evaluation``, ``limits``, ``arms``, ``operands``, ``state``, ``options`` beneath them.
 """
 
-from robolang.frontend import RECURSION_LIMIT as RECURSION_LIMIT
 from robolang.runtime.executor.compliance import (
     CENTER_ADMITTANCE as CENTER_ADMITTANCE,
     CENTER_GAIN as CENTER_GAIN,
@@ -43,3 +42,7 @@ from robolang.runtime.executor.options import (
     StepResult as StepResult,
 )
 from robolang.runtime.executor.state import Value as Value
+
+#: How deep the executor lets Python recurse for one long expression (the front end's limit too:
+#: what checks, runs). A statement nested deeper is E717; 5900 frames fit the main thread's stack.
+RECURSION_LIMIT = 6000

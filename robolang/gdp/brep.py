@@ -2,7 +2,7 @@
 
 The seed's second representation: a graph of the object's faces, edges and vertices, the
 vertices stored as Cartesian coordinates and the edges as pairs of vertices. Here it is
-derived from the solid's exact mesh (:mod:`robolang.world.solids`):
+derived from the solid's exact mesh (:mod:`robolang.gdp.solids`):
 
 * a **face** is the set of triangles that came from one primitive face, named after it
   (``Bloque1_cara3``); pieces of different primitives' faces that end up in one plane and
@@ -22,8 +22,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from robolang.gdp.solids import Solid
 from robolang.spatial.types import FloatArray
-from robolang.world.solids import Solid
 
 #: Two triangles are coplanar when their normals agree to this and their planes to PLANE_TOL (m).
 NORMAL_TOL = 1e-9
@@ -103,50 +103,13 @@ def brep(solid: Solid, name: str) -> BRep:
               else f"face{int(f)}" for p, f in zip(prims, fnums, strict=True)]
     rank = {f"{solid.primitives[p].name}_cara{k}": (i, k) for i, p in enumerate(order)
             for k in range(1, solid.primitives[p].faces + 1)}
-    # ---- triangles of one label, then labels merged across coplanar neighbours ---------
     edge_tris: dict[tuple[int, int], list[int]] = defaultdict(list)
     for t, (i, j, k) in enumerate(tris.tolist()):
         for u, v in ((i, j), (j, k), (k, i)):
             edge_tris[(min(u, v), max(u, v))].append(t)
-    parent = {lab: lab for lab in set(labels)}
-
-    def find(x: str) -> str:
-        while parent[x] != x:
-            parent[x] = parent[parent[x]]
-            x = parent[x]
-        return x
-
-    for (_u, _v), ts in edge_tris.items():
-        if len(ts) != 2:
-            continue
-        t0, t1 = ts
-        l0, l1 = find(labels[t0]), find(labels[t1])
-        if l0 == l1:
-            continue
-        n0, n1 = normals[t0], normals[t1]
-        if np.max(np.abs(n0 - n1)) < NORMAL_TOL and abs(float(n0 @ a[t0]) - float(n1 @ a[t1])) < PLANE_TOL:
-            keep, drop = sorted((l0, l1), key=lambda s: rank.get(s, (1 << 30, 0)))
-            parent[drop] = keep
-    groups: dict[str, list[int]] = defaultdict(list)
-    for t, lab in enumerate(labels):
-        groups[find(lab)].append(t)
-    members: dict[str, set[str]] = defaultdict(set)
-    for lab in set(labels):
-        members[find(lab)].add(lab)
-    faces: dict[str, Face] = {}
-    for lab in sorted(groups, key=lambda s: rank.get(s, (1 << 30, 0))):
-        ts = groups[lab]
-        w = areas[ts]
-        total = float(w.sum())
-        if total > 0:
-            centre = ((a[ts] + b[ts] + c[ts]) / 3 * w[:, None]).sum(axis=0) / total
-        else:  # only degenerate triangles (no area): their vertices' mean, never 0/0
-            centre = ((a[ts] + b[ts] + c[ts]) / 3).mean(axis=0)
-        n = (normals[ts] * w[:, None]).sum(axis=0)
-        length = float(np.linalg.norm(n))
-        n = n / length if length > 0 else n
-        faces[lab] = Face(lab, n, centre, total, tuple(ts), tuple(sorted(members[lab] - {lab})))
-    face_of = [find(lab) for lab in labels]
+    root = _merged_labels(labels, rank, edge_tris, normals, a)
+    faces = _faces(labels, root, rank, areas, normals, (a, b, c))
+    face_of = [root[lab] for lab in labels]
     # ---- edges: mesh edges between different faces, collinear runs joined ------------
     runs: dict[tuple[str, str], list[tuple[int, int]]] = defaultdict(list)
     for (u, v), ts in edge_tris.items():
@@ -167,6 +130,61 @@ def brep(solid: Solid, name: str) -> BRep:
         for p, q in _straight_runs(segs, verts):
             edges.append(Edge((vid(p), vid(q)), pair))
     return BRep(name, np.array(out_vertices).reshape(-1, 3), tuple(edges), faces, verts, tris)
+
+
+def _merged_labels(labels: list[str], rank: dict[str, tuple[int, int]],
+                   edge_tris: dict[tuple[int, int], list[int]], normals: FloatArray,
+                   a: FloatArray) -> dict[str, str]:
+    """Each triangle label → the face it belongs to: labels merged across coplanar neighbours.
+
+    Of two merged labels the face keeps the one of the earlier primitive (``rank``).
+    """
+    parent = {lab: lab for lab in set(labels)}
+
+    def find(x: str) -> str:
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    for (_u, _v), ts in edge_tris.items():
+        if len(ts) != 2:
+            continue
+        t0, t1 = ts
+        l0, l1 = find(labels[t0]), find(labels[t1])
+        if l0 == l1:
+            continue
+        n0, n1 = normals[t0], normals[t1]
+        if np.max(np.abs(n0 - n1)) < NORMAL_TOL and abs(float(n0 @ a[t0]) - float(n1 @ a[t1])) < PLANE_TOL:
+            keep, drop = sorted((l0, l1), key=lambda s: rank.get(s, (1 << 30, 0)))
+            parent[drop] = keep
+    return {lab: find(lab) for lab in parent}
+
+
+def _faces(labels: list[str], root: dict[str, str], rank: dict[str, tuple[int, int]], areas: FloatArray,
+           normals: FloatArray, corners: tuple[FloatArray, FloatArray, FloatArray]) -> dict[str, Face]:
+    """The faces (in primitive order): their triangles, area-weighted normal and centre, merged names."""
+    a, b, c = corners
+    groups: dict[str, list[int]] = defaultdict(list)
+    for t, lab in enumerate(labels):
+        groups[root[lab]].append(t)
+    members: dict[str, set[str]] = defaultdict(set)
+    for lab in set(labels):
+        members[root[lab]].add(lab)
+    faces: dict[str, Face] = {}
+    for lab in sorted(groups, key=lambda s: rank.get(s, (1 << 30, 0))):
+        ts = groups[lab]
+        w = areas[ts]
+        total = float(w.sum())
+        if total > 0:
+            centre = ((a[ts] + b[ts] + c[ts]) / 3 * w[:, None]).sum(axis=0) / total
+        else:  # only degenerate triangles (no area): their vertices' mean, never 0/0
+            centre = ((a[ts] + b[ts] + c[ts]) / 3).mean(axis=0)
+        n = (normals[ts] * w[:, None]).sum(axis=0)
+        length = float(np.linalg.norm(n))
+        n = n / length if length > 0 else n
+        faces[lab] = Face(lab, n, centre, total, tuple(ts), tuple(sorted(members[lab] - {lab})))
+    return faces
 
 
 def _straight_runs(segs: list[tuple[int, int]], verts: FloatArray) -> list[tuple[int, int]]:

@@ -4,7 +4,7 @@ Every primitive is a closed triangle mesh whose triangles carry the number of th
 face they belong to; the combinations are manifold3d's robust mesh booleans, which keep that
 number and the primitive's identity on every triangle of the result. So the faces of any
 combined solid keep stable names — the primitive's name and face number, ``Bloque1_cara3`` —
-from which :mod:`robolang.world.brep` builds the boundary representation.
+from which :mod:`robolang.gdp.brep` builds the boundary representation.
 
 Conventions (the seed gives none): lengths in metres here (GDP source is in millimetres),
 every primitive stands on the xy plane, centred on the z axis. Face numbers: a box's are

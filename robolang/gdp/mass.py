@@ -11,8 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from robolang.gdp.solids import Solid
 from robolang.spatial.types import FloatArray
-from robolang.world.solids import Solid
 
 
 @dataclass(frozen=True)

@@ -1,21 +1,22 @@
-"""Values written back as AL or AML source: what ``:save`` and ``:teach save`` emit.
+"""Values written back as AL source: what ``:save`` and ``:teach save`` emit, and synthesised frames.
 
-Numbers are written with 12 significant digits in the seed's units (millimetres, degrees, and
-for AML joints inches and degrees), so that a saved frame read back agrees with the original
-to far better than a micrometre.
+Numbers are written with 12 significant digits (:func:`robolang.checking.source_text.number`)
+in the seed's units (millimetres, degrees), so that a saved frame read back agrees with the
+original to far better than a micrometre. AML's writer is :mod:`robolang.aml.source_text`: the
+two dialects share only the number rule, so each sits next to its own front end.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 
 import numpy as np
 
+from robolang.checking.source_text import number
 from robolang.ir import types as t
 from robolang.spatial.rotation import axis_angle
 from robolang.spatial.types import FloatArray
-from robolang.units import ANGLE, DIMENSIONLESS, FORCE, INCH, LENGTH, TIME, TORQUE, Dim
+from robolang.units import ANGLE, DIMENSIONLESS, FORCE, LENGTH, TIME, TORQUE, Dim
 
 #: The AL unit name each dimension is written in, with its size in SI.
 _AL_UNITS: dict[Dim, tuple[str, float]] = {
@@ -25,13 +26,6 @@ _AL_UNITS: dict[Dim, tuple[str, float]] = {
     FORCE: ("newtons", 1.0),
     TORQUE: ("newton_meters", 1.0),
 }
-
-
-def number(x: float) -> str:
-    """A float as short as it can be while keeping 12 significant digits."""
-    if abs(x) < 1e-12:
-        return "0"
-    return f"{x:.12g}"
 
 
 def al_scalar(value: float, dim: Dim | None) -> str | None:
@@ -102,26 +96,4 @@ def al_type(ty: t.Type) -> str | None:
         return "TRANS"
     if ty == t.FRAME:
         return "FRAME"
-    return None
-
-
-def aml_joints(q: Sequence[float], prismatic: Sequence[bool]) -> str:
-    """An AML aggregate of joint values: inches for slides, degrees for rotary joints."""
-    parts = [number(x / INCH) if p else number(math.degrees(x)) for x, p in zip(q, prismatic, strict=True)]
-    return "<" + ", ".join(parts) + ">"
-
-
-def aml_value(value: object) -> str | None:
-    """An AML literal for a plain value (a number, a string, an aggregate of them)."""
-    if isinstance(value, bool):
-        return "1" if value else "0"
-    if isinstance(value, int | float):
-        return number(float(value))
-    if isinstance(value, str):
-        return "'" + value.replace("'", "''") + "'"
-    if isinstance(value, tuple):
-        parts = [aml_value(v) for v in value]
-        if any(p is None for p in parts):
-            return None
-        return "<" + ", ".join(p for p in parts if p is not None) + ">"
     return None

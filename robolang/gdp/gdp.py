@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import functools
 import math
+import operator
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -24,9 +25,9 @@ from lark.exceptions import UnexpectedInput
 
 from robolang.diagnostics import Diagnostic, RobolangError, error
 from robolang.frontend import did_you_mean, load_grammar, node_span, syntax_error
+from robolang.gdp import solids as sd
+from robolang.gdp.solids import Solid, SolidError
 from robolang.source import SourceFile, Span
-from robolang.world import solids as sd
-from robolang.world.solids import Solid, SolidError
 
 KEYWORDS = frozenset({"PROCEDURE", "END", "DECLARE", "CALL", "RETURN", "FLOAT", "FIXED", "INTEGER",
                       "BINARY", "DECIMAL"})
@@ -63,6 +64,13 @@ MIN_EXTENT = 1e-6
 def gdp_parser() -> Lark:
     """The LALR parser for GDP, built once per process."""
     return load_grammar("gdp", KEYWORDS, ("start",))
+
+
+#: GDP's arithmetic by grammar rule (``pow`` is checked apart: it may leave the real numbers).
+_ARITHMETIC: dict[str, Callable[..., float]] = {
+    "neg": operator.neg, "add": operator.add, "sub": operator.sub, "mul": operator.mul,
+    "div": operator.truediv,
+}
 
 
 @dataclass(frozen=True)
@@ -185,41 +193,17 @@ class _Interpreter:
             return float(node)
         kind = node.data
         if kind == "number":
-            text = str(node.children[0])
-            value = float(text)
-            if not math.isfinite(value):
-                shown = text if len(text) <= 20 else f"{text[:12]}… ({len(text)} characters)"
-                raise self.fail("E904", f"the number {shown} is too large", self.span(node),
-                                hint=f"a built-in's arguments are at most {MAX_ARGUMENT:.0f} in size")
-            return value
+            return self.literal(node)
         if kind == "name":
-            tok = node.children[0]
-            key = str(tok).lower()
-            if key not in env:
-                hint = did_you_mean(str(tok), env) or "a procedure's parameters and DECLAREd names are known"
-                raise self.fail("E901", f"unknown name '{tok}'", self.span(tok), hint)
-            value = env[key]
-            if math.isnan(value):
-                valued = [k for k, v in env.items() if not math.isnan(v)]
-                raise self.fail("E901", f"'{tok}' is declared but has no value", self.span(tok),
-                                hint=did_you_mean(str(tok), valued) or f"give it one: {tok} = …;")
-            return value
+            return self.name_value(node.children[0], env)
         if kind == "string":
             raise self.fail("E904", "a string is not a number", self.span(node))
         if kind == "solid_ref":
             raise self.fail("E904", "a solid is not a number here", self.span(node))
         args = [self.number(c, env) for c in node.children if isinstance(c, Tree)]
         try:
-            if kind == "neg":
-                return self.finite(-args[0], node)
-            if kind == "add":
-                return self.finite(args[0] + args[1], node)
-            if kind == "sub":
-                return self.finite(args[0] - args[1], node)
-            if kind == "mul":
-                return self.finite(args[0] * args[1], node)
-            if kind == "div":
-                return self.finite(args[0] / args[1], node)
+            if kind in _ARITHMETIC:
+                return self.finite(_ARITHMETIC[kind](*args), node)
             if kind == "pow":
                 power = args[0] ** args[1]
                 if isinstance(power, complex):  # a negative number to a fractional power
@@ -231,6 +215,29 @@ class _Interpreter:
         if len(args) == 1:  # unary plus
             return args[0]
         raise AssertionError(kind)
+
+    def literal(self, node: Tree[Token]) -> float:
+        """A number as written (E904 when it is too large for a float)."""
+        text = str(node.children[0])
+        value = float(text)
+        if not math.isfinite(value):
+            shown = text if len(text) <= 20 else f"{text[:12]}… ({len(text)} characters)"
+            raise self.fail("E904", f"the number {shown} is too large", self.span(node),
+                            hint=f"a built-in's arguments are at most {MAX_ARGUMENT:.0f} in size")
+        return value
+
+    def name_value(self, tok: Tree[Token] | Token, env: dict[str, float]) -> float:
+        """The value of a name (E901 when it is unknown or has no value yet)."""
+        key = str(tok).lower()
+        if key not in env:
+            hint = did_you_mean(str(tok), env) or "a procedure's parameters and DECLAREd names are known"
+            raise self.fail("E901", f"unknown name '{tok}'", self.span(tok), hint)
+        value = env[key]
+        if math.isnan(value):
+            valued = [k for k, v in env.items() if not math.isnan(v)]
+            raise self.fail("E901", f"'{tok}' is declared but has no value", self.span(tok),
+                            hint=did_you_mean(str(tok), valued) or f"give it one: {tok} = …;")
+        return value
 
     def finite(self, value: float, node: Tree[Token]) -> float:
         """``value`` when it is finite; an E904 where it was computed otherwise."""

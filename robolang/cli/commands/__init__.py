@@ -1,0 +1,1 @@
+"""The commands of ``robolang``, one module each (kinematics: robots, fk, ik, urdf)."""

@@ -1,0 +1,1 @@
+"""GDP, the solid modeller: solids (CSG on exact meshes), their boundary representation, mass properties."""

@@ -1,1 +1,0 @@
-"""World modelling: GDP solids (CSG on exact meshes), their boundary representation, mass properties."""

@@ -1,0 +1,1 @@
+"""Seeded mutation fuzzing of robolang's inputs: programs, cells, trajectories, arguments."""
