@@ -15,7 +15,8 @@ import pytest
 
 from tests.conftest import REPO
 
-LEAVES = {"units", "source", "spatial", "resources", "tomlfile", "reserved", "display", "diagnostics"}
+LEAVES = {"units", "source", "spatial", "resources", "tomlfile", "reserved", "display", "diagnostics",
+          "registry"}
 SYNTAX = {"frontend"}
 GEOMETRY = {"kinematics", "motion", "gdp"}
 FRONT_ENDS = {"checking", "al", "aml", "ir"}
@@ -27,12 +28,13 @@ ALLOWED: dict[str, set[str]] = {
     "source": set(),
     "spatial": set(),
     "resources": set(),
+    "registry": set(),
     "tomlfile": {"source"},
     "reserved": {"units"},
     "display": {"spatial"},
     "diagnostics": {"source"},
     "frontend": {"diagnostics", "resources", "source"},
-    "ir": {"source", "units"},
+    "ir": {"source", "units", "registry"},
     "kinematics": {"spatial", "resources", "tomlfile", "units"},
     "motion": {"kinematics", "spatial"},
     "gdp": LEAVES | SYNTAX,

@@ -15,8 +15,8 @@ from lark.exceptions import VisitError
 from lark.tree import Meta
 
 from robolang.al import nodes as n
+from robolang.checking.transform import DialectTransformer, tree_nodes as _nodes
 from robolang.diagnostics import Diagnostic, RobolangError, error, warning
-from robolang.frontend import SpanTransformer
 from robolang.source import SourceFile, Span
 
 _KEYWORD_TYPES = frozenset({"SCALAR", "VECTOR", "ROT", "FRAME", "TRANS", "EVENT"})
@@ -47,21 +47,16 @@ def _tokens(children: Sequence[Any]) -> list[Token]:
     return [c for c in children if isinstance(c, Token)]
 
 
-def _nodes(children: Sequence[Any]) -> list[Any]:
-    return [c for c in children if not isinstance(c, Token)]
-
-
-class AlTransformer(SpanTransformer):
+class AlTransformer(DialectTransformer):
     """Lark tree → nodes; collects syntactic warnings in ``self.diagnostics``."""
+
+    if_node, while_node, return_node = n.If, n.While, n.Return
 
     def __init__(self, source: SourceFile) -> None:
         super().__init__(source)
         self.diagnostics: list[Diagnostic] = []
 
-    # ---- helpers ----------------------------------------------------------------------
-    def _ident(self, tok: Token) -> n.Ident:
-        return n.Ident(str(tok), self._tok(tok))
-
+    # ---- helpers (names, numbers, IF, WHILE, RETURN, ;; are DialectTransformer's) -------
     def _continued(self, tok: Token, before: str) -> Span:
         span = self._tok(tok)
         self.diagnostics.append(
@@ -81,10 +76,6 @@ class AlTransformer(SpanTransformer):
 
     def stmt_list(self, children: list[Any]) -> tuple[n.Stmt, ...]:
         return tuple(c for c in _nodes(children) if not isinstance(c, n.Empty))
-
-    @v_args(meta=True)
-    def empty(self, meta: Meta, children: list[Any]) -> n.Empty:
-        return n.Empty(self._span(meta))
 
     @v_args(meta=True)
     def labelled(self, meta: Meta, children: list[Any]) -> n.Labelled:
@@ -279,20 +270,10 @@ class AlTransformer(SpanTransformer):
         return n.Unfix(parts[0], parts[1], self._span(meta))
 
     @v_args(meta=True)
-    def if_stmt(self, meta: Meta, children: list[Any]) -> n.If:
-        parts = _nodes(children)
-        return n.If(parts[0], parts[1], parts[2] if len(parts) > 2 else None, self._span(meta))
-
-    @v_args(meta=True)
     def for_stmt(self, meta: Meta, children: list[Any]) -> n.For:
         var = _tokens(children)[1]
         start, step, until, body = _nodes(children)
         return n.For(self._ident(var), start, step, until, body, self._span(meta))
-
-    @v_args(meta=True)
-    def while_stmt(self, meta: Meta, children: list[Any]) -> n.While:
-        cond, body = _nodes(children)
-        return n.While(cond, body, self._span(meta))
 
     @v_args(meta=True)
     def do_stmt(self, meta: Meta, children: list[Any]) -> n.DoUntil:
@@ -388,11 +369,6 @@ class AlTransformer(SpanTransformer):
         return n.Disable(self._ident(_tokens(children)[-1]), self._span(meta))
 
     @v_args(meta=True)
-    def return_stmt(self, meta: Meta, children: list[Any]) -> n.Return:
-        parts = _nodes(children)
-        return n.Return(parts[0] if parts else None, self._span(meta))
-
-    @v_args(meta=True)
     def call_stmt(self, meta: Meta, children: list[Any]) -> n.CallStmt:
         call = self.call(meta, children)
         return n.CallStmt(call, call.span)
@@ -418,21 +394,9 @@ class AlTransformer(SpanTransformer):
         return n.Require(_unquote(path), self._span(meta))
 
     # ---- expressions --------------------------------------------------------------------
-    def args(self, children: list[Any]) -> tuple[n.Expr, ...]:
-        return tuple(children)
-
-    @v_args(meta=True)
-    def number(self, meta: Meta, children: list[Token]) -> n.Number:
-        text = str(children[0])
-        return n.Number(float(text), text, self._span(meta))
-
     @v_args(meta=True)
     def string(self, meta: Meta, children: list[Token]) -> n.String:
         return n.String(_unquote(children[0]), self._span(meta))
-
-    @v_args(meta=True)
-    def name(self, meta: Meta, children: list[Token]) -> n.Name:
-        return n.Name(str(children[0]), self._span(meta))
 
     @v_args(meta=True)
     def current(self, meta: Meta, children: list[Token]) -> n.Current:

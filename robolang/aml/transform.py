@@ -8,21 +8,16 @@ from lark import Token, Tree, v_args
 from lark.tree import Meta
 
 from robolang.aml import nodes as n
-from robolang.frontend import SpanTransformer
+from robolang.checking.transform import DialectTransformer, tree_nodes as _nodes
 from robolang.source import SourceFile
 
 _RELATIONS = {"LT": "<", "LE": "<=", "EQ": "=", "NE": "<>", "GE": ">=", "GT": ">", "~=": "<>", "#": "<>"}
 
 
-def _nodes(children: list[Any]) -> list[Any]:
-    return [c for c in children if not isinstance(c, Token)]
-
-
-class AmlTransformer(SpanTransformer):
+class AmlTransformer(DialectTransformer):
     """Lark tree → AML nodes."""
 
-    def _ident(self, tok: Token) -> n.Ident:
-        return n.Ident(str(tok), self._tok(tok))
+    if_node, while_node, return_node = n.If, n.While, n.Return
 
     @v_args(meta=True)
     def program(self, meta: Meta, children: list[Any]) -> n.Program:
@@ -75,16 +70,6 @@ class AmlTransformer(SpanTransformer):
         return n.CallStmt(children[0], True, self._span(meta))
 
     @v_args(meta=True)
-    def if_stmt(self, meta: Meta, children: list[Any]) -> n.If:
-        parts = _nodes(children)
-        return n.If(parts[0], parts[1], parts[2] if len(parts) > 2 else None, self._span(meta))
-
-    @v_args(meta=True)
-    def while_stmt(self, meta: Meta, children: list[Any]) -> n.While:
-        cond, body = _nodes(children)
-        return n.While(cond, body, self._span(meta))
-
-    @v_args(meta=True)
     def repeat_stmt(self, meta: Meta, children: list[Any]) -> n.Repeat:
         parts = _nodes(children)
         body = tuple(s for s in parts[:-1] if not isinstance(s, n.Empty))
@@ -95,20 +80,8 @@ class AmlTransformer(SpanTransformer):
         body = tuple(s for s in _nodes(children) if not isinstance(s, n.Empty))
         return n.Block(body, self._span(meta))
 
-    @v_args(meta=True)
-    def return_stmt(self, meta: Meta, children: list[Any]) -> n.Return:
-        parts = _nodes(children)
-        return n.Return(parts[0] if parts else None, self._span(meta))
-
-    @v_args(meta=True)
-    def empty(self, meta: Meta, children: list[Any]) -> n.Empty:
-        return n.Empty(self._span(meta))
-
     # ---- expressions ------------------------------------------------------------------
-    def args(self, children: list[Any]) -> tuple[n.Expr, ...]:
-        return tuple(children)
-
-    agg_items = args
+    agg_items = DialectTransformer.args  # names, numbers, IF, WHILE, RETURN: DialectTransformer
 
     @v_args(meta=True)
     def if_expr(self, meta: Meta, children: list[Any]) -> n.IfExpr:
@@ -131,17 +104,8 @@ class AmlTransformer(SpanTransformer):
         return n.Unary(str(op).upper(), operand, self._span(meta))
 
     @v_args(meta=True)
-    def number(self, meta: Meta, children: list[Token]) -> n.Number:
-        text = str(children[0])
-        return n.Number(float(text), text, self._span(meta))
-
-    @v_args(meta=True)
     def string(self, meta: Meta, children: list[Token]) -> n.String:
         return n.String(str(children[0])[1:-1].replace("''", "'"), self._span(meta))
-
-    @v_args(meta=True)
-    def name(self, meta: Meta, children: list[Token]) -> n.Name:
-        return n.Name(str(children[0]), self._span(meta))
 
     @v_args(meta=True)
     def quoted(self, meta: Meta, children: list[Token]) -> n.Quoted:

@@ -35,8 +35,9 @@ if TYPE_CHECKING:
 class RunView(Protocol):
     """What the caller shows of a run: the CLI prints, a test may collect."""
 
-    def diagnostics(self, diagnostics: Sequence[Diagnostic], sources: Mapping[str, SourceFile]) -> None:
-        """Show check, synthesis or run-time diagnostics."""
+    def diagnostics(self, diagnostics: Sequence[Diagnostic], sources: Mapping[str, SourceFile],
+                    separate: bool = True) -> None:
+        """Show diagnostics; ``separate``: set them apart from what follows (a check's, before a run)."""
 
     def event(self, event: RunEvent) -> None:
         """Show an event of the running program (PRINT, PROMPT, trace, monitor)."""
@@ -214,7 +215,7 @@ def _check_and_run(request: RunRequest, dialect: str, view: RunView, sink: Repor
     if on_result is not None:
         on_result(result)
     if result.diagnostics:
-        view.diagnostics(result.diagnostics, sources)
+        view.diagnostics(result.diagnostics, sources, separate=False)
     view.line(closing_line(request.title or request.file, result))
     if report_failure is not None:
         raise report_failure
@@ -283,11 +284,11 @@ def synthesize_file(path_text: str, cell_name: str | None, view: RunView) -> Syn
     try:
         result = synthesize(parse(source), cell, path.parent)
     except RobolangError as exc:
-        view.diagnostics(exc.diagnostics, {source.name: source})
+        view.diagnostics(exc.diagnostics, {source.name: source}, separate=False)
         view.line(f"{path_text}: {len(exc.diagnostics)} error(s); nothing synthesised")
         return None
     if result.warnings:
-        view.diagnostics(result.warnings, {source.name: source})
+        view.diagnostics(result.warnings, {source.name: source}, separate=False)
     return result
 
 

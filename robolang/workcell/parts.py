@@ -47,6 +47,11 @@ class ArmSpec:
     hand_range: tuple[float, float]  # finger opening, m
     finger_speed: float  # m/s
 
+    @property
+    def park_frame(self) -> str:
+        """The AL name of this arm's park frame: ``bpark`` for ``barm``, ``ypark`` for ``yarm``."""
+        return (self.name[:-3] if self.name.endswith("arm") else self.name + "_") + "park"
+
     def __post_init__(self) -> None:
         lo, hi = self.hand_range
         speed = self.finger_speed

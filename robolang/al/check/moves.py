@@ -16,6 +16,7 @@ from robolang.al.check.symbols import DeviceSym
 from robolang.al.prelude import CONFIG_WORDS
 from robolang.checking import first_decimal_comma
 from robolang.ir import nodes as ir, types as t
+from robolang.registry import Registrar
 from robolang.source import Span
 from robolang.units import ANGULAR_STIFFNESS, DIMENSIONLESS, FORCE, LENGTH, STIFFNESS, TIME, TORQUE, VELOCITY
 
@@ -200,13 +201,7 @@ _ALL_CLAUSES = (
 )
 
 
-def _clause(*words: str) -> Callable[[_ClauseCheck], _ClauseCheck]:
-    def register(check: _ClauseCheck) -> _ClauseCheck:
-        for word in words:
-            CLAUSES[word] = check
-        return check
-
-    return register
+_clause = Registrar(CLAUSES, "clause checkers")
 
 
 def _with(chk: Checker, clause: n.With, parts: _MoveParts) -> None:

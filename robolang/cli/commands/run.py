@@ -26,13 +26,15 @@ class TerminalView:
         self.started = time.monotonic()
         self.shown = False
 
-    def diagnostics(self, diagnostics: Sequence[Diagnostic], sources: Mapping[str, SourceFile]) -> None:
-        """Render them on stderr."""
+    def diagnostics(self, diagnostics: Sequence[Diagnostic], sources: Mapping[str, SourceFile],
+                    separate: bool = True) -> None:
+        """Render them on stderr (``separate``: a blank line after them, as after a check's)."""
         from robolang.diagnostics import render_all
 
         self._clear()
         print(render_all(diagnostics, sources), file=sys.stderr)
-        print(file=sys.stderr)
+        if separate:
+            print(file=sys.stderr)
 
     def event(self, event: RunEvent) -> None:
         """PRINT and PROMPT text; with --trace, statements and monitors with their time and line."""

@@ -29,6 +29,11 @@ def find_hand_arm(ex: Executor, name: str, span: Span) -> ArmState:
     return ex.arms[spec.name]
 
 
+def park_arm(ex: Executor, frame: str) -> str | None:
+    """The arm whose park frame is called ``frame`` (``bpark`` → ``barm``), from the cell's arms."""
+    return next((name for name, spec in ex.cell.arms.items() if spec.park_frame == frame.lower()), None)
+
+
 def _missing(ex: Executor, kind: str, name: str, span: Span, known: list[str]) -> RuntimeFailure:
     """E713: the workcell has no ``kind`` called ``name``; the hint lists those it has."""
     return RuntimeFailure(

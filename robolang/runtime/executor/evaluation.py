@@ -10,7 +10,7 @@ import numpy as np
 from robolang.ir import nodes as ir
 from robolang.runtime.errors import RuntimeFailure
 from robolang.runtime.evaluate import FUNCTIONS, GLOBALS, EvaluationError, aggregate, replaced
-from robolang.runtime.executor.arms import arm_pose, default_arm, find_arm, find_hand_arm, wrench_of
+from robolang.runtime.executor.arms import arm_pose, default_arm, find_arm, find_hand_arm, park_arm, wrench_of
 from robolang.runtime.executor.dispatch import block
 from robolang.runtime.executor.limits import check_depth
 from robolang.runtime.executor.operands import DEG, index
@@ -261,11 +261,10 @@ def global_value(ex: Executor, g: ir.Global) -> Value:
     make = GLOBALS.get(g.name)
     if make is not None:
         return make()
-    if g.name in ("bpark", "ypark"):
-        arm = "barm" if g.name == "bpark" else "yarm"
-        state = find_arm(ex, arm, g.span)
-        robot = state.spec.robot
-        return robot.fk(robot.posture(state.spec.park))
+    arm = park_arm(ex, g.name)
+    if arm is not None:
+        spec = ex.arms[arm].spec
+        return spec.robot.fk(spec.robot.posture(spec.park))
     raise RuntimeFailure("E705", f"{g.name} has no value in this workcell", g.span)
 
 

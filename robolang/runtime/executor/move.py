@@ -91,9 +91,9 @@ def evaluate_move(
         goal = yield from _joint_goal(ex, mv.target, robot, q0, menv, span)
     else:
         points = yield from _points(ex, mv, k, rigid_inverse(rel), menv, span)
-        if (isinstance(mv.target.pose, ir.Global) and mv.target.pose.name in ("bpark", "ypark")
-                and isinstance(mv.subject, ir.Device)):
-            park = state.spec.park
+        if (isinstance(mv.target.pose, ir.Global) and isinstance(mv.subject, ir.Device)
+                and mv.target.pose.name.lower() == state.spec.park_frame):
+            park = state.spec.park  # MOVE barm TO bpark: its park posture, joint by joint
     duration, duration_span, relation = None, None, "exactly"
     if mv.duration is not None:
         duration = yield from evg(ex, mv.duration.value, menv)
