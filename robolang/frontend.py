@@ -21,7 +21,7 @@ from lark import Lark, Token, Transformer, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken, VisitError
 from lark.tree import Meta
 
-from robolang.diagnostics import Diagnostic, error
+from robolang.diagnostics import Diagnostic, RobolangError, error
 from robolang.resources import grammar_path, private_cache_file
 from robolang.source import SourceFile, Span
 
@@ -63,6 +63,15 @@ def load_grammar(name: str, keywords: frozenset[str], starts: Iterable[str]) -> 
     )
 
 
+def parse_or_raise(parser: Lark, source: SourceFile, start: str,
+                   explain: Callable[[UnexpectedInput], Diagnostic]) -> Tree[Token]:
+    """``source`` parsed from the rule ``start``; a syntax error raises RobolangError with ``explain``'s."""
+    try:
+        return parser.parse(source.text, start=start)
+    except UnexpectedInput as exc:
+        raise RobolangError([explain(exc)]) from None
+
+
 def meta_span(source: SourceFile, meta: Meta) -> Span:
     """The span of a rule's Lark meta (an empty rule: the end of the file)."""
     if getattr(meta, "empty", True):
@@ -99,6 +108,55 @@ def syntax_error(exc: UnexpectedInput, source: SourceFile, code: str, readable: 
         return error(code, f"unexpected '{tok}' here", token_span(source, tok),
                      f"expected {' or '.join(want)}" if want else None)
     return error(code, "the file ends in the middle of a statement", source.end_span(), hint=end_hint)
+
+
+def point_span(source: SourceFile, line: int | None, column: int | None, length: int = 1) -> Span:
+    """``length`` characters (at least one) at ``line``:``column``; no line: the end of the file."""
+    if not line or line < 1:
+        return source.end_span()
+    col = column or 1
+    return Span(source.name, line, col, line, col + max(length, 1))
+
+
+def unlexable(exc: UnexpectedCharacters, source: SourceFile) -> tuple[str, Span]:
+    """The character no token starts with ("?" past the end of the text) and its position."""
+    pos = exc.pos_in_stream or 0
+    ch = source.text[pos] if pos < len(source.text) else "?"
+    return ch, point_span(source, exc.line, exc.column)
+
+
+def unclosed_string(quote: str, span: Span) -> Diagnostic:
+    """E105: a string opened by ``quote`` is never closed."""
+    return error("E105", "a string that is never closed", span,
+                 hint=f"a string ends with {quote} on the same line; write {quote * 2} for a quote inside it")
+
+
+def explain_unexpected(exc: UnexpectedInput, source: SourceFile,
+                       bad_character: Callable[[UnexpectedCharacters], Diagnostic],
+                       bad_token: Callable[[UnexpectedToken, Span, set[str]], Diagnostic]) -> Diagnostic:
+    """One diagnostic for a Lark error in an AL or AML program.
+
+    A character no token starts with goes to ``bad_character``; an unexpected token to
+    ``bad_token`` with its span (the end of the file for Lark's $END) and the terminals that
+    could have stood there; anything else is the end of the file (E100).
+    """
+    if isinstance(exc, UnexpectedCharacters):
+        return bad_character(exc)
+    if not isinstance(exc, UnexpectedToken):
+        return error("E100", "unexpected end of the file", source.end_span())
+    tok = exc.token
+    at_end = tok.type == "$END"
+    span = source.end_span() if at_end else point_span(source, tok.line, tok.column, len(tok.value))
+    return bad_token(exc, span, set(exc.accepts or exc.expected))
+
+
+def unexpected_token(tok: Token, expected: Iterable[str], span: Span, hint: str | None = None) -> Diagnostic:
+    """E100: ``tok`` is unexpected; the ``expected`` terminals (in words) are listed if six or fewer."""
+    words = sorted(set(expected))
+    found = "end of the file" if tok.type == "$END" else repr(tok.value)
+    if len(words) > 6:
+        return error("E100", f"unexpected {found} here", span, hint=hint)
+    return error("E100", f"unexpected {found}; expected {', '.join(words)}", span, hint=hint)
 
 
 class SpanTransformer(Transformer[Token, Any]):

@@ -5,11 +5,9 @@ from __future__ import annotations
 import functools
 
 from lark import Lark, Token, Tree
-from lark.exceptions import UnexpectedInput
 
 from robolang.al.keywords import KEYWORDS
-from robolang.diagnostics import Diagnostic, RobolangError
-from robolang.frontend import load_grammar
+from robolang.frontend import load_grammar, parse_or_raise
 from robolang.source import SourceFile
 
 
@@ -24,8 +22,4 @@ def parse_tree(source: SourceFile, start: str = "start") -> Tree[Token]:
     from robolang.al.syntax_errors import explain
 
     parser = al_parser()
-    try:
-        return parser.parse(source.text, start=start)
-    except UnexpectedInput as exc:
-        diagnostic: Diagnostic = explain(exc, source, parser, start)
-        raise RobolangError([diagnostic]) from None
+    return parse_or_raise(parser, source, start, lambda exc: explain(exc, source, parser, start))

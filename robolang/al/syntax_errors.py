@@ -19,6 +19,13 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedTok
 from robolang.al.keywords import KEYWORDS
 from robolang.checking.commas import decimal_comma_error
 from robolang.diagnostics import Diagnostic, error
+from robolang.frontend import (
+    explain_unexpected,
+    point_span as _point,
+    unclosed_string,
+    unexpected_token,
+    unlexable,
+)
 from robolang.source import SourceFile, Span
 
 #: code → (message, hint, examples). The examples are whole programs that fail at the spot
@@ -166,12 +173,6 @@ def _readable(term: str) -> str:
     return _READABLE.get(term, term if term.isupper() and term.isalpha() else f"'{term}'")
 
 
-def _point(source: SourceFile, line: int, column: int, length: int = 1) -> Span:
-    if line < 1:
-        return source.end_span()
-    return Span(source.name, line, column, line, column + max(length, 1))
-
-
 def _keyword_hint(word: str, allowed: set[str] | frozenset[str], cutoff: float = 0.8) -> str | None:
     """The hint "did you mean K?" for a word close to a keyword K that may stand here."""
     if word.upper() in KEYWORDS:
@@ -227,16 +228,15 @@ def _unshift(span: Span, by: int) -> Span:
 
 
 def _explain_program(exc: UnexpectedInput, source: SourceFile, parser: Lark) -> Diagnostic:
-    if isinstance(exc, UnexpectedCharacters):
-        return _bad_character(exc, source)
-    if not isinstance(exc, UnexpectedToken):
-        return error("E100", "unexpected end of the file", source.end_span())
+    return explain_unexpected(exc, source, lambda e: _bad_character(e, source),
+                              lambda e, span, acceptable: _bad_token(e, span, acceptable, source, parser))
+
+
+def _bad_token(exc: UnexpectedToken, span: Span, acceptable: set[str], source: SourceFile,
+               parser: Lark) -> Diagnostic:
     tok = exc.token
-    at_end = tok.type == "$END"
-    span = source.end_span() if at_end else _point(source, tok.line or 1, tok.column or 1, len(tok.value))
     before, after = _neighbours(source, parser, tok)
     prev = before[-1] if before else None
-    acceptable = set(exc.accepts or exc.expected)
     special = _misplaced_token(source, tok, prev, after, acceptable, span)
     if special is not None:
         return special
@@ -253,11 +253,8 @@ def _explain_program(exc: UnexpectedInput, source: SourceFile, parser: Lark) -> 
     if label is not None:
         message, hint, _ = CATALOGUE[label]
         return error(label, message, span, hint=word_hint or hint)
-    expected = sorted({_readable(t) for t in acceptable if t not in ("CONT_SEMI", "SEMI_DO")})
-    found = "end of the file" if at_end else repr(tok.value)
-    if len(expected) > 6:
-        return error("E100", f"unexpected {found} here", span, hint=word_hint)
-    return error("E100", f"unexpected {found}; expected {', '.join(expected)}", span, hint=word_hint)
+    expected = (_readable(t) for t in acceptable if t not in ("CONT_SEMI", "SEMI_DO"))
+    return unexpected_token(tok, expected, span, word_hint)
 
 
 def _misplaced_token(source: SourceFile, tok: Token, prev: Token | None, after: Token | None,
@@ -346,9 +343,7 @@ def _reserved(tok: Token, span: Span) -> Diagnostic:
 
 
 def _bad_character(exc: UnexpectedCharacters, source: SourceFile) -> Diagnostic:
-    pos = exc.pos_in_stream or 0
-    ch = source.text[pos] if pos < len(source.text) else "?"
-    span = _point(source, exc.line, exc.column)
+    ch, span = unlexable(exc, source)
     if ch == "'":
         return error("E103", "strings use double quotes", span, hint='write "text"')
     if ch == "{":
@@ -356,12 +351,7 @@ def _bad_character(exc: UnexpectedCharacters, source: SourceFile) -> Diagnostic:
             "E104", "a comment that is never closed: '{' without '}'", span, hint="close the comment with }"
         )
     if ch == '"':
-        return error(
-            "E105",
-            "a string that is never closed",
-            span,
-            hint='a string ends with " on the same line; write "" for a quote inside it',
-        )
+        return unclosed_string(ch, span)
     return error("E103", f"unexpected character {ch!r}", span)
 
 

@@ -7,7 +7,7 @@ the seed's ``;`` continuations (W101) and a block whose END name differs from it
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 from lark import Token, Tree, v_args
@@ -17,6 +17,7 @@ from lark.tree import Meta
 from robolang.al import nodes as n
 from robolang.checking.transform import DialectTransformer, tree_nodes as _nodes
 from robolang.diagnostics import Diagnostic, RobolangError, error, warning
+from robolang.frontend import SpanTransformer
 from robolang.source import SourceFile, Span
 
 _KEYWORD_TYPES = frozenset({"SCALAR", "VECTOR", "ROT", "FRAME", "TRANS", "EVENT"})
@@ -45,6 +46,16 @@ def _op(tok: Token) -> str:
 
 def _tokens(children: Sequence[Any]) -> list[Token]:
     return [c for c in children if isinstance(c, Token)]
+
+
+def _built(cls: Callable[..., Any]) -> Any:
+    """A rule method that makes the node ``cls`` of the rule's parts, in order, and its span."""
+
+    @v_args(meta=True)
+    def rule(self: SpanTransformer, meta: Meta, children: list[Any]) -> Any:
+        return cls(*_nodes(children), span=self._span(meta))
+
+    return rule
 
 
 class AlTransformer(DialectTransformer):
@@ -276,22 +287,12 @@ class AlTransformer(DialectTransformer):
         return n.For(self._ident(var), start, step, until, body, self._span(meta))
 
     @v_args(meta=True)
-    def do_stmt(self, meta: Meta, children: list[Any]) -> n.DoUntil:
-        body, cond = _nodes(children)
-        return n.DoUntil(body, cond, self._span(meta))
-
-    @v_args(meta=True)
     def case_stmt(self, meta: Meta, children: list[Any]) -> n.Case:
         parts = _nodes(children)
         items = list(parts[1:])
         while items and items[-1].labels is None and isinstance(items[-1].body, n.Empty):
             items.pop()  # a ';' before END
         return n.Case(parts[0], tuple(items), self._span(meta))
-
-    @v_args(meta=True)
-    def case_labelled(self, meta: Meta, children: list[Any]) -> n.CaseItem:
-        labels, body = _nodes(children)
-        return n.CaseItem(labels, body, self._span(meta))
 
     @v_args(meta=True)
     def case_item(self, meta: Meta, children: list[Any]) -> n.CaseItem:
@@ -325,24 +326,9 @@ class AlTransformer(DialectTransformer):
             )
         return n.Block(body, begin_name, end_name, span, self._tok(end))
 
-    def _simple(self, cls: Any, meta: Meta, children: list[Any]) -> Any:
-        return cls(*_nodes(children), span=self._span(meta))
-
-    @v_args(meta=True)
-    def signal(self, meta: Meta, children: list[Any]) -> n.Signal:
-        return self._simple(n.Signal, meta, children)  # type: ignore[no-any-return]
-
-    @v_args(meta=True)
-    def wait(self, meta: Meta, children: list[Any]) -> n.Wait:
-        return self._simple(n.Wait, meta, children)  # type: ignore[no-any-return]
-
-    @v_args(meta=True)
-    def pause(self, meta: Meta, children: list[Any]) -> n.Pause:
-        return self._simple(n.Pause, meta, children)  # type: ignore[no-any-return]
-
-    @v_args(meta=True)
-    def stop(self, meta: Meta, children: list[Any]) -> n.Stop:
-        return self._simple(n.Stop, meta, children)  # type: ignore[no-any-return]
+    # rules whose node is its parts in order, then its span
+    signal, wait, pause, stop = _built(n.Signal), _built(n.Wait), _built(n.Pause), _built(n.Stop)
+    do_stmt, case_labelled = _built(n.DoUntil), _built(n.CaseItem)
 
     def _args_of(self, children: list[Any]) -> tuple[n.Expr, ...]:
         parts = _nodes(children)

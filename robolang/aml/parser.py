@@ -5,10 +5,8 @@ from __future__ import annotations
 import functools
 
 from lark import Lark, Token, Tree
-from lark.exceptions import UnexpectedInput
 
-from robolang.diagnostics import Diagnostic, RobolangError
-from robolang.frontend import load_grammar
+from robolang.frontend import load_grammar, parse_or_raise
 from robolang.source import SourceFile
 
 #: The reserved words of AML (upper case).
@@ -28,8 +26,4 @@ def parse_tree(source: SourceFile, start: str = "start") -> Tree[Token]:
     from robolang.aml.syntax_errors import explain
 
     parser = aml_parser()
-    try:
-        return parser.parse(source.text, start=start)
-    except UnexpectedInput as exc:
-        diagnostic: Diagnostic = explain(exc, source, parser)
-        raise RobolangError([diagnostic]) from None
+    return parse_or_raise(parser, source, start, lambda exc: explain(exc, source, parser))

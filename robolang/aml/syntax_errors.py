@@ -6,6 +6,7 @@ from lark import Lark, Token
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
 from robolang.diagnostics import Diagnostic, error
+from robolang.frontend import explain_unexpected, unclosed_string, unexpected_token, unlexable
 from robolang.source import SourceFile, Span
 
 _READABLE = {
@@ -29,46 +30,24 @@ _READABLE = {
 _STATEMENT_WORDS = frozenset({"IF", "WHILE", "REPEAT", "BEGIN", "RETURN", "NAME", "LPAR"})
 
 
-def _point(source: SourceFile, line: int | None, column: int | None, length: int = 1) -> Span:
-    if not line or line < 1:
-        return source.end_span()
-    col = column or 1
-    return Span(source.name, line, col, line, col + max(length, 1))
-
-
 def explain(exc: UnexpectedInput, source: SourceFile, parser: Lark) -> Diagnostic:
     """One Diagnostic for a Lark syntax error in an AML file."""
-    if isinstance(exc, UnexpectedCharacters):
-        return _bad_character(exc, source)
-    if not isinstance(exc, UnexpectedToken):
-        return error("E100", "unexpected end of the file", source.end_span())
-    tok = exc.token
-    at_end = tok.type == "$END"
-    span = source.end_span() if at_end else _point(source, tok.line, tok.column, len(tok.value))
-    acceptable = set(exc.accepts or exc.expected)
-    known = _known_mistake(tok, acceptable, span)
+    return explain_unexpected(exc, source, lambda e: _bad_character(e, source), _bad_token)
+
+
+def _bad_token(exc: UnexpectedToken, span: Span, acceptable: set[str]) -> Diagnostic:
+    known = _known_mistake(exc.token, acceptable, span)
     if known is not None:
         return known
-    expected = sorted({_READABLE.get(t, t) for t in acceptable})
-    found = "end of the file" if at_end else repr(tok.value)
-    if len(expected) > 6:
-        return error("E100", f"unexpected {found} here", span)
-    return error("E100", f"unexpected {found}; expected {', '.join(expected)}", span)
+    return unexpected_token(exc.token, (_READABLE.get(t, t) for t in acceptable), span)
 
 
 def _bad_character(exc: UnexpectedCharacters, source: SourceFile) -> Diagnostic:
-    pos = exc.pos_in_stream or 0
-    ch = source.text[pos] if pos < len(source.text) else "?"
-    span = _point(source, exc.line, exc.column)
+    ch, span = unlexable(exc, source)
     if ch == '"':
         return error("E103", "AML strings use single quotes", span, hint="write 'text'")
     if ch == "'":
-        return error(
-            "E105",
-            "a string that is never closed",
-            span,
-            hint="a string ends with ' on the same line; write '' for a quote inside it",
-        )
+        return unclosed_string(ch, span)
     if ch in "{}":
         return error("E103", f"unexpected character {ch!r}", span, hint="AML comments start with --")
     return error("E103", f"unexpected character {ch!r}", span)

@@ -25,6 +25,12 @@ class Reporter:
         self.diagnostics.append(error(code, message, span, hint, notes))
         return ir.Const(0.0, t.ERROR, "<error>", span)
 
+    def argument_count(self, name: str, wanted: int, given: int, span: Span,
+                       definition: tuple[Span, str]) -> None:
+        """E313 at the call ``span`` unless ``name`` gets its ``wanted`` arguments (noting ``definition``)."""
+        if given != wanted:
+            self.error("E313", f"'{name}' takes {wanted} argument(s), got {given}", span, notes=(definition,))
+
     def warn(self, code: str, message: str, span: Span, hint: str | None = None) -> None:
         """Record a warning."""
         self.diagnostics.append(warning(code, message, span, hint))

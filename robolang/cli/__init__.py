@@ -19,8 +19,7 @@ import sys
 import traceback
 from collections.abc import Sequence
 
-from robolang.app.errors import CommandError
-from robolang.cli.common import EXIT_INTERNAL, EXIT_USAGE
+from robolang.app.errors import EXIT_INTERNAL, EXIT_USAGE, CommandError
 from robolang.cli.parser import build_parser
 from robolang.cli.streams import pipe_safe_output
 

@@ -1,4 +1,4 @@
-"""What the commands share: exit codes, the usage error, number arguments, robots, warnings."""
+"""What the commands share: the usage error, number arguments, robots, warnings (exit codes: app.errors)."""
 
 from __future__ import annotations
 
@@ -8,15 +8,7 @@ import os
 import sys
 from typing import TYPE_CHECKING
 
-from robolang.app.errors import (
-    EXIT_INTERNAL,
-    EXIT_OK,
-    EXIT_OUTPUT,
-    EXIT_PROGRAM_ERROR,
-    EXIT_RUN_FAILED,
-    EXIT_USAGE,
-    BadInput,
-)
+from robolang.app.errors import EXIT_RUN_FAILED, BadInput
 
 if TYPE_CHECKING:
     from robolang.kinematics.robot import Robot
@@ -25,8 +17,8 @@ if TYPE_CHECKING:
 UsageError = BadInput
 EXIT_NO_SOLUTION = EXIT_RUN_FAILED  # ik: no solution
 
-__all__ = ["EXIT_INTERNAL", "EXIT_NO_SOLUTION", "EXIT_OK", "EXIT_OUTPUT", "EXIT_PROGRAM_ERROR", "EXIT_USAGE",
-           "UsageError", "gui_wanted", "load_robot", "number", "operator_line", "positive_float", "warn"]
+__all__ = ["EXIT_NO_SOLUTION", "UsageError", "gui_wanted", "load_robot", "number", "operator_line",
+           "positive_float", "warn"]
 
 
 def number(text: str, what: str) -> float:

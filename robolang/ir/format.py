@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import Any, TypeVar
 
 from robolang.ir import nodes as ir
+from robolang.registry import Registrar
 from robolang.source import Span
 
 
@@ -124,13 +125,13 @@ _Print = Callable[[_Printer, Any, int], None]
 STATEMENTS: dict[type, _Print] = {}
 
 
-def _prints(*classes: type) -> Callable[[_Print], _Print]:
-    def register(fn: _Print) -> _Print:
-        for cls in classes:
-            STATEMENTS[cls] = fn
-        return fn
+_prints = Registrar(STATEMENTS, "printers")
+_S = TypeVar("_S", bound=ir.Stmt)
 
-    return register
+
+def _one_line(cls: type[_S], text: Callable[[_S], str]) -> None:
+    """Statements of class ``cls`` print as one line: ``text`` of the statement, and its position."""
+    _prints(cls)(lambda p, s, depth: p.line(depth, text(s), s.span))
 
 
 def _args(items: Sequence[ir.Expr]) -> str:
@@ -143,11 +144,6 @@ def _declare(p: _Printer, s: ir.Declare, depth: int) -> None:
     if s.bounds:
         bounds = "[" + ", ".join(f"{expr_text(a)}:{expr_text(b)}" for a, b in s.bounds) + "]"
     p.line(depth, f"declare {s.var.name}#{s.var.uid}{bounds}: {s.var.type}", s.span)
-
-
-@_prints(ir.Assign)
-def _assign(p: _Printer, s: ir.Assign, depth: int) -> None:
-    p.line(depth, f"assign {expr_text(s.target)}: {s.target.type} ← {expr_text(s.value)}", s.span)
 
 
 @_prints(ir.Block)
@@ -214,26 +210,11 @@ def _hand(p: _Printer, s: ir.Hand, depth: int) -> None:
     p.line(depth, f"{s.op} {s.hand.name}{width}{guards}", s.span)
 
 
-@_prints(ir.Center)
-def _center(p: _Printer, s: ir.Center, depth: int) -> None:
-    p.line(depth, f"center {s.arm.name}", s.span)
-
-
-@_prints(ir.Stop)
-def _stop(p: _Printer, s: ir.Stop, depth: int) -> None:
-    p.line(depth, "stop" + (f" {s.arm.name}" if s.arm else ""), s.span)
-
-
 @_prints(ir.Affix)
 def _affix(p: _Printer, s: ir.Affix, depth: int) -> None:
     at = f" at {expr_text(s.at)}" if s.at is not None else ""
     mode = "rigidly" if s.rigid else "nonrigidly"
     p.line(depth, f"affix {expr_text(s.child)} to {expr_text(s.parent)}{at} {mode}", s.span)
-
-
-@_prints(ir.Unfix)
-def _unfix(p: _Printer, s: ir.Unfix, depth: int) -> None:
-    p.line(depth, f"unfix {expr_text(s.child)} from {expr_text(s.parent)}", s.span)
 
 
 @_prints(ir.ArmMonitor)
@@ -258,19 +239,13 @@ def _output(p: _Printer, s: ir.Abort | ir.Print | ir.Prompt, depth: int) -> None
     p.line(depth, f"{type(s).__name__.lower()}({_args(s.items)})", s.span)
 
 
-@_prints(ir.CallProc)
-def _call(p: _Printer, s: ir.CallProc, depth: int) -> None:
-    p.line(depth, f"call {s.name}#{s.proc}({_args(s.args)})", s.span)
-
-
-@_prints(ir.Effect)
-def _effect(p: _Printer, s: ir.Effect, depth: int) -> None:
-    p.line(depth, f"{s.fn}({_args(s.args)})", s.span)
-
-
-@_prints(ir.Return)
-def _return(p: _Printer, s: ir.Return, depth: int) -> None:
-    p.line(depth, "return" + (f" {expr_text(s.value)}" if s.value is not None else ""), s.span)
+_one_line(ir.Assign, lambda s: f"assign {expr_text(s.target)}: {s.target.type} ← {expr_text(s.value)}")
+_one_line(ir.Center, lambda s: f"center {s.arm.name}")
+_one_line(ir.Stop, lambda s: "stop" + (f" {s.arm.name}" if s.arm else ""))
+_one_line(ir.Unfix, lambda s: f"unfix {expr_text(s.child)} from {expr_text(s.parent)}")
+_one_line(ir.CallProc, lambda s: f"call {s.name}#{s.proc}({_args(s.args)})")
+_one_line(ir.Effect, lambda s: f"{s.fn}({_args(s.args)})")
+_one_line(ir.Return, lambda s: "return" + (f" {expr_text(s.value)}" if s.value is not None else ""))
 
 
 def format_program(program: ir.Program) -> str:

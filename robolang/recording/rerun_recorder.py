@@ -24,6 +24,7 @@ ends: normally, by ABORT, by a run-time error or by a signal.
 
 from __future__ import annotations
 
+import errno
 import re
 import tempfile
 from collections.abc import Mapping
@@ -64,7 +65,10 @@ class RerunRecorder:
         self.path = path
         self.cell = cell
         self.rec = rr.RecordingStream("robolang", recording_id=f"{name}@{cell.name}")
-        self.rec.save(str(path))
+        try:
+            self.rec.save(str(path))
+        except RuntimeError as exc:  # rerun's own error for a file it cannot write (disk full …)
+            raise OSError(errno.EIO, f"rerun could not write the recording ({exc})", str(path)) from None
         self.rec.set_log_time_enabled(False)
         self.rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
         self._times: list[float] = []
@@ -173,10 +177,13 @@ class RerunRecorder:
             return
         self._closed = True
         try:
-            self._send_columns()
-        finally:
-            self.rec.flush()
-            self.rec.disconnect()
+            try:
+                self._send_columns()
+            finally:
+                self.rec.flush()
+                self.rec.disconnect()
+        except RuntimeError as exc:  # rerun's own error for a file it cannot write (disk full …)
+            raise OSError(errno.EIO, f"rerun could not write the recording ({exc})", str(self.path)) from None
 
     def _send_columns(self) -> None:
         rr = self._rr

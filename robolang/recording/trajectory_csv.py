@@ -73,11 +73,14 @@ class CsvRecorder:
         if self._closed:
             return
         self._closed = True
-        with self.path.open("w", newline="", encoding="utf-8") as f:
-            out = csv.writer(f)
-            out.writerow(_columns(self.cell))
-            for row in self.rows:
-                out.writerow([repr(v) for v in row])
+        try:
+            with self.path.open("w", newline="", encoding="utf-8") as f:
+                out = csv.writer(f)
+                out.writerow(_columns(self.cell))
+                for row in self.rows:
+                    out.writerow([repr(v) for v in row])
+        except OSError as exc:  # name the file: a failed write() does not
+            raise OSError(exc.errno, exc.strerror or str(exc), str(self.path)) from None
 
 
 @dataclass(frozen=True)

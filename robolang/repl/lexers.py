@@ -8,31 +8,58 @@ cannot drift from what the parser accepts. pyproject.toml registers both under t
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from typing import ClassVar
 
 from pygments.lexer import RegexLexer, words
 from pygments.token import Comment, Keyword, Name, Number, Operator, Punctuation, String, Text, Whitespace
 
 
+def _longest_first(names: Iterable[str]) -> list[str]:
+    """Names, longest first (so a word never stops a longer one that it begins)."""
+    return sorted(names, key=len, reverse=True)
+
+
 def _al_words() -> tuple[list[str], list[str], list[str], list[str]]:
     from robolang.al.keywords import KEYWORDS
     from robolang.al.prelude import CONSTANTS, DEVICES, FUNCTIONS, UNIT_NAMES
 
-    constants = sorted({c.name for c in CONSTANTS.values()} | set(CONSTANTS), key=len, reverse=True)
-    return (sorted(KEYWORDS, key=len, reverse=True), sorted(FUNCTIONS, key=len, reverse=True),
-            sorted(set(DEVICES) | set(constants), key=len, reverse=True),
-            sorted(UNIT_NAMES, key=len, reverse=True))
+    constants = {c.name for c in CONSTANTS.values()} | set(CONSTANTS)
+    return (_longest_first(KEYWORDS), _longest_first(FUNCTIONS),
+            _longest_first(set(DEVICES) | constants), _longest_first(UNIT_NAMES))
 
 
 def _aml_words() -> tuple[list[str], list[str]]:
     from robolang.aml.parser import KEYWORDS
     from robolang.aml.prelude import ROUTINES
 
-    return sorted(KEYWORDS, key=len, reverse=True), sorted(ROUTINES, key=len, reverse=True)
+    return _longest_first(KEYWORDS), _longest_first(ROUTINES)
 
 
 _AL_KEYWORDS, _AL_FUNCTIONS, _AL_CONSTANTS, _AL_UNITS = _al_words()
 _AML_KEYWORDS, _AML_ROUTINES = _aml_words()
+
+
+def _words(names: list[str], token: object, suffix: str = r"\b") -> tuple[object, object]:
+    """A rule for whole words from ``names``."""
+    return words(names, prefix=r"\b", suffix=suffix), token
+
+
+def _root(literals: list[tuple[str, object]], names: list[tuple[object, object]],
+          operators: str) -> dict[str, list[object]]:
+    """A dialect's token table: its comments and strings, numbers, its words, names, its operators."""
+    return {
+        "root": [
+            (r"\s+", Whitespace),
+            *literals,
+            (r"\d+(\.\d*)?([eE][+-]?\d+)?|\.\d+([eE][+-]?\d+)?", Number),
+            *names,
+            (r"[A-Za-z_][A-Za-z_0-9]*", Name),
+            (operators, Operator),
+            (r"[;,:()\[\]]", Punctuation),
+            (r".", Text),
+        ],
+    }
 
 
 class AlLexer(RegexLexer):  # type: ignore[misc]  # pygments has no type hints
@@ -42,23 +69,13 @@ class AlLexer(RegexLexer):  # type: ignore[misc]  # pygments has no type hints
     aliases: ClassVar[list[str]] = ["al", "robolang-al"]
     filenames: ClassVar[list[str]] = ["*.al"]
     flags = re.IGNORECASE | re.MULTILINE
-    tokens: ClassVar[dict[str, list[object]]] = {
-        "root": [
-            (r"\s+", Whitespace),
-            (r"\{[^}]*\}", Comment.Multiline),
-            (r"\bCOMMENT\b[^;]*;", Comment.Multiline),
-            (r'"[^"\n]*"', String.Double),
-            (r"\d+(\.\d*)?([eE][+-]?\d+)?|\.\d+([eE][+-]?\d+)?", Number),
-            (words(_AL_KEYWORDS, prefix=r"\b", suffix=r"\b"), Keyword),
-            (words(_AL_FUNCTIONS, prefix=r"\b", suffix=r"(?=\s*\()"), Name.Builtin),
-            (words(_AL_CONSTANTS, prefix=r"\b", suffix=r"\b"), Name.Constant),
-            (words(_AL_UNITS, prefix=r"\b", suffix=r"\b"), Keyword.Type),
-            (r"[A-Za-z_][A-Za-z_0-9]*", Name),
-            (r"←|:=|<-|→|->|⊗|≠|≤|≥|[-+*/^<>=~|&@]", Operator),
-            (r"[;,:()\[\]]", Punctuation),
-            (r".", Text),
-        ],
-    }
+    tokens: ClassVar[dict[str, list[object]]] = _root(
+        [(r"\{[^}]*\}", Comment.Multiline), (r"\bCOMMENT\b[^;]*;", Comment.Multiline),
+         (r'"[^"\n]*"', String.Double)],
+        [_words(_AL_KEYWORDS, Keyword), _words(_AL_FUNCTIONS, Name.Builtin, suffix=r"(?=\s*\()"),
+         _words(_AL_CONSTANTS, Name.Constant), _words(_AL_UNITS, Keyword.Type)],
+        r"←|:=|<-|→|->|⊗|≠|≤|≥|[-+*/^<>=~|&@]",
+    )
 
 
 class AmlLexer(RegexLexer):  # type: ignore[misc]
@@ -68,17 +85,8 @@ class AmlLexer(RegexLexer):  # type: ignore[misc]
     aliases: ClassVar[list[str]] = ["aml", "robolang-aml"]
     filenames: ClassVar[list[str]] = ["*.aml"]
     flags = re.IGNORECASE | re.MULTILINE
-    tokens: ClassVar[dict[str, list[object]]] = {
-        "root": [
-            (r"\s+", Whitespace),
-            (r"--[^\n]*", Comment.Single),
-            (r"'([^']|'')*'", String.Single),
-            (r"\d+(\.\d*)?([eE][+-]?\d+)?|\.\d+([eE][+-]?\d+)?", Number),
-            (words(_AML_KEYWORDS, prefix=r"\b", suffix=r"\b"), Keyword),
-            (words(_AML_ROUTINES, prefix=r"\b", suffix=r"\b"), Name.Builtin),
-            (r"[A-Za-z_][A-Za-z_0-9]*", Name),
-            (r"\$|[-+*/#<>=]", Operator),
-            (r"[;,:()\[\]]", Punctuation),
-            (r".", Text),
-        ],
-    }
+    tokens: ClassVar[dict[str, list[object]]] = _root(
+        [(r"--[^\n]*", Comment.Single), (r"'([^']|'')*'", String.Single)],
+        [_words(_AML_KEYWORDS, Keyword), _words(_AML_ROUTINES, Name.Builtin)],
+        r"\$|[-+*/#<>=]",
+    )

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 from robolang.spatial.types import FloatArray
@@ -50,17 +52,17 @@ def is_rigid_transform(t: FloatArray, tol: float = DEFAULT_TOL) -> bool:
 
 def require_rotation(r: FloatArray, tol: float = DEFAULT_TOL) -> FloatArray:
     """Return ``r`` as a float array, or raise ``ValueError`` saying what is wrong with it."""
-    arr = np.asarray(r, dtype=float)
-    problem = _rotation_problem(arr, tol)
-    if problem is not None:
-        raise ValueError(problem)
-    return arr
+    return _required(_rotation_problem, r, tol)
 
 
 def require_rigid_transform(t: FloatArray, tol: float = DEFAULT_TOL) -> FloatArray:
     """Return ``t`` as a float array, or raise ``ValueError`` saying what is wrong with it."""
-    arr = np.asarray(t, dtype=float)
-    problem = _transform_problem(arr, tol)
+    return _required(_transform_problem, t, tol)
+
+
+def _required(problem_of: Callable[[FloatArray, float], str | None], m: FloatArray, tol: float) -> FloatArray:
+    arr = np.asarray(m, dtype=float)
+    problem = problem_of(arr, tol)
     if problem is not None:
         raise ValueError(problem)
     return arr

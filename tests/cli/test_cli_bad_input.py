@@ -296,3 +296,15 @@ def test_replay_of_a_folder_is_bad_input_with_its_report(run_cli: Run, tmp_path:
     assert "it is a folder" in proc.stderr
     doc = strict_json(out.read_text(encoding="utf-8"))
     assert isinstance(doc, dict) and doc["status"] == "error" and "it is a folder" in doc["message"]
+
+
+@pytest.mark.parametrize(("option", "name"), [("--trajectory", "t.csv"), ("--save", "r.rrd")])
+def test_a_recording_on_a_full_disk_is_exit_74(run_cli: Run, tmp_path: Path, option: str, name: str) -> None:
+    out = tmp_path / name
+    out.symlink_to("/dev/full")
+    report = tmp_path / "r.json"
+    proc = run_cli("run", TRANSFER, "--backend", "kinematic", option, str(out), "--report", str(report),
+                   expect=74)
+    assert f"cannot write {out}" in proc.stderr and "No space left on device" in proc.stderr
+    doc = strict_json(report.read_text(encoding="utf-8"))
+    assert isinstance(doc, dict) and doc["exit_code"] == 74 and str(out) in doc["message"]

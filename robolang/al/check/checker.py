@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import itertools
 from collections.abc import Iterable, Iterator, Sequence
+from typing import Literal
 
 from robolang.al import nodes as n
 from robolang.al.check import declarations, devices, events, exprs, moves, procedures, statements
@@ -99,23 +100,22 @@ class Checker(Reporter):
         finally:
             self.proc_stack.pop()
 
-    @contextlib.contextmanager
-    def motion(self) -> Iterator[None]:
+    def motion(self) -> contextlib.AbstractContextManager[None]:
         """Check the ``with`` body inside a MOVE (where ⊗ means the current location)."""
-        self.motion_depth += 1
-        try:
-            yield
-        finally:
-            self.motion_depth -= 1
+        return self._deeper("motion_depth")
+
+    def monitor_condition(self) -> contextlib.AbstractContextManager[None]:
+        """Check the ``with`` body as a monitor's condition (where DURATION is the time armed)."""
+        return self._deeper("monitor_depth")
 
     @contextlib.contextmanager
-    def monitor_condition(self) -> Iterator[None]:
-        """Check the ``with`` body as a monitor's condition (where DURATION is the time armed)."""
-        self.monitor_depth += 1
+    def _deeper(self, depth: Literal["motion_depth", "monitor_depth"]) -> Iterator[None]:
+        """The ``with`` body one level deeper in the counter ``depth``."""
+        setattr(self, depth, getattr(self, depth) + 1)
         try:
             yield
         finally:
-            self.monitor_depth -= 1
+            setattr(self, depth, getattr(self, depth) - 1)
 
     # ---- program ----------------------------------------------------------------------
     def check(self, program: n.Program, files: Sequence[str]) -> CheckResult:

@@ -126,13 +126,7 @@ def _bare_name(chk: Checker, call: n.Call, sym: object) -> bool:
 
 def proc_args(chk: Checker, sym: ProcSym, call: n.Call) -> tuple[ir.Expr, ...]:
     """The checked arguments of a call of ``sym`` (REFERENCE parameters take variables)."""
-    if len(call.args) != len(sym.params):
-        chk.error(
-            "E313",
-            f"'{sym.name}' takes {len(sym.params)} argument(s), got {len(call.args)}",
-            call.span,
-            notes=((sym.span, "declared here"),),
-        )
+    chk.argument_count(sym.name, len(sym.params), len(call.args), call.span, (sym.span, "declared here"))
     out = []
     for (pname, ptype, by_ref), arg in zip(sym.params, call.args, strict=False):
         value = chk.expr(arg)

@@ -343,13 +343,7 @@ class AmlChecker(Reporter):
         return False
 
     def subr_args(self, sym: SubrSym, call: n.Call) -> tuple[ir.Expr, ...]:
-        if len(call.args) != len(sym.params):
-            self.error(
-                "E313",
-                f"'{sym.name}' takes {len(sym.params)} argument(s), got {len(call.args)}",
-                call.span,
-                notes=((sym.span, "defined here"),),
-            )
+        self.argument_count(sym.name, len(sym.params), len(call.args), call.span, (sym.span, "defined here"))
         return tuple(self.expr(a) for a in call.args)
 
     # ---- motion -----------------------------------------------------------------------

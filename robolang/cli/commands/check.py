@@ -8,7 +8,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from robolang.cli.common import EXIT_OK, EXIT_PROGRAM_ERROR, EXIT_USAGE, load_robot
+from robolang.app.errors import EXIT_OK, EXIT_PROGRAM_ERROR, EXIT_USAGE
+from robolang.cli.common import load_robot
 
 
 def run(args: argparse.Namespace) -> int:

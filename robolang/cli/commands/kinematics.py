@@ -9,8 +9,9 @@ import sys
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
+from robolang.app.errors import EXIT_OK
 from robolang.app.outputs import check_writable, write_output
-from robolang.cli.common import EXIT_NO_SOLUTION, EXIT_OK, UsageError, load_robot, number, warn
+from robolang.cli.common import EXIT_NO_SOLUTION, UsageError, load_robot, number, warn
 from robolang.display import clean, matrix_mm
 
 if TYPE_CHECKING:

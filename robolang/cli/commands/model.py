@@ -8,8 +8,9 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from robolang.app.errors import EXIT_OK, EXIT_PROGRAM_ERROR
 from robolang.app.outputs import write_output
-from robolang.cli.common import EXIT_OK, EXIT_PROGRAM_ERROR, UsageError
+from robolang.cli.common import UsageError
 
 if TYPE_CHECKING:
     from robolang.gdp.solids import Solid

@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from robolang.app.errors import EXIT_OK, EXIT_PROGRAM_ERROR
 from robolang.app.outputs import check_writable, write_output
-from robolang.cli.common import EXIT_OK, EXIT_PROGRAM_ERROR
 
 
 def run(args: argparse.Namespace) -> int:

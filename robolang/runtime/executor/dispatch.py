@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import TYPE_CHECKING, Any
 
 from robolang.ir import nodes as ir
+from robolang.registry import Registrar
 from robolang.runtime.executor.limits import count_statement
 from robolang.runtime.executor.state import Env, Gen
 from robolang.source import Span
@@ -16,23 +17,13 @@ if TYPE_CHECKING:
 #: A statement handler: a generator run on its task's stack, given the executor (the shared
 #: context), the statement and the names it sees.
 Handler = Callable[["Executor", Any, Env], Gen]
-_H = TypeVar("_H", bound=Callable[..., Gen])
 
 #: Every IR statement class and its handler (tests/runtime/test_executor_tables.py checks that
 #: the keys are exactly the classes of ``ir.Stmt``).
 HANDLERS: dict[type, Handler] = {}
 
-
-def handles(*kinds: type) -> Callable[[_H], _H]:
-    """Register the decorated generator function as the handler of the statement classes ``kinds``."""
-
-    def register(handler: _H) -> _H:
-        for kind in kinds:
-            assert kind not in HANDLERS, f"two handlers for {kind.__name__}"
-            HANDLERS[kind] = handler
-        return handler
-
-    return register
+#: ``@handles(cls, …)``: the decorated generator function is the handler of the statement classes.
+handles = Registrar(HANDLERS, "handlers")
 
 
 def block(ex: Executor, body: Sequence[ir.Stmt], env: Env) -> Gen:

@@ -14,6 +14,7 @@ from robolang.runtime.executor.limits import count_statement, within_time
 from robolang.runtime.executor.operands import finite, index
 from robolang.runtime.executor.state import Env, Gen, Join, ProcedureReturn, Task, Until, Wait
 from robolang.runtime.values import ArrayValue, Slot, copy_value, format_value, initial_value
+from robolang.source import Span
 
 if TYPE_CHECKING:
     from robolang.runtime.executor.core import Executor
@@ -138,6 +139,11 @@ def _print(ex: Executor, s: ir.Print, env: Env) -> Gen:
     ex.emit(s.span, "print", text)
 
 
+def _headless(message: str, span: Span, hint: str) -> RuntimeFailure:
+    """E712: the statement needs an operator, and the run has none."""
+    return RuntimeFailure("E712", message, span, hint=hint)
+
+
 @handles(ir.Prompt)
 def _prompt(ex: Executor, s: ir.Prompt, env: Env) -> Gen:
     text = yield from _text(ex, s.items, env)
@@ -147,12 +153,8 @@ def _prompt(ex: Executor, s: ir.Prompt, env: Env) -> Gen:
     elif ex.answers:
         ex.answers.pop(0)
     else:
-        raise RuntimeFailure(
-            "E712",
-            "PROMPT waits for the operator, and this run is headless",
-            s.span,
-            hint="give the answers with --answer TEXT (once per PROMPT)",
-        )
+        raise _headless("PROMPT waits for the operator, and this run is headless", s.span,
+                        "give the answers with --answer TEXT (once per PROMPT)")
 
 
 @handles(ir.CallProc)
@@ -174,12 +176,8 @@ def _effect(ex: Executor, s: ir.Effect, env: Env) -> Gen:
         joints = tuple(int(v) for v in (ev(ex, a, env) for a in s.args) if isinstance(v, int | float))
         ex.options.guide(default_arm(ex), joints)
         return
-    raise RuntimeFailure(
-        "E712",
-        "GUIDE moves the arm by hand from a teach pendant; a headless run has no operator",
-        s.span,
-        hint="teach positions in the REPL instead",
-    )
+    raise _headless("GUIDE moves the arm by hand from a teach pendant; a headless run has no operator",
+                    s.span, "teach positions in the REPL instead")
 
 
 @handles(ir.Return)
