@@ -60,3 +60,14 @@ def run_program_text(
     opts = RunOptions(**options)  # type: ignore[arg-type]
     return execute(checked.program, load_cell(cell or DEFAULT_CELLS[dialect]), "kinematic", opts,
                    sources=checked.sources)
+
+
+def default_sigint() -> None:
+    """``preexec_fn`` for a child that a test interrupts: SIGINT back to its default action.
+
+    A process started in the background of a non-interactive shell inherits SIGINT ignored, and
+    Python then installs no KeyboardInterrupt handler; the test's Ctrl-C would go unheard.
+    """
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_DFL)

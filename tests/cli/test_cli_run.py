@@ -178,8 +178,11 @@ def test_a_signal_ends_the_run_and_still_writes_the_report(tmp_path: Path, sig: 
 
     prog = write(tmp_path, "long.al", "BEGIN\n  PRINT(\"start\");\n  PAUSE 1000*seconds;\nEND\n")
     out = tmp_path / "r.json"
+    from tests.helpers import default_sigint
+
     proc = subprocess.Popen([sys.executable, "-m", "robolang", "run", prog, "--report", str(out)],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=default_sigint)
     assert proc.stdout is not None
     assert proc.stdout.readline() == "start\n"  # it is running
     time.sleep(0.5)

@@ -17,6 +17,7 @@ from robolang.recording.reader import read
 from robolang.runtime.executor import RunOptions
 from robolang.runtime.run import execute
 from robolang.workcell.cell import load_cell
+from tests.helpers import default_sigint
 
 RERUN = Path(sys.executable).parent / "rerun"
 
@@ -101,7 +102,8 @@ def test_a_signal_still_closes_the_recording(tmp_path: Path, sig: int, code: int
     out, report = tmp_path / "run.rrd", tmp_path / "r.json"
     proc = subprocess.Popen([sys.executable, "-m", "robolang", "run", str(prog), "--save", str(out),
                              "--report", str(report)],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=default_sigint)
     assert proc.stdout is not None and proc.stdout.readline() == "start\n"
     time.sleep(0.5)
     proc.send_signal(sig)

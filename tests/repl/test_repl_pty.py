@@ -13,6 +13,8 @@ from pathlib import Path
 import pexpect
 import pytest
 
+from tests.helpers import default_sigint
+
 _ANSI = re.compile(r"\x1b\[[0-9;?]*[A-Za-z]|\x1b[=>]|\r")
 
 
@@ -26,7 +28,8 @@ class Terminal:
     def __init__(self, *args: str, cwd: Path, history: Path) -> None:
         env = dict(os.environ, PROMPT_TOOLKIT_NO_CPR="1", ROBOLANG_HISTORY=str(history), TERM="xterm")
         self.child = pexpect.spawn(sys.executable, ["-m", "robolang", "repl", *args], env=env, cwd=str(cwd),
-                                   encoding="utf-8", timeout=30, dimensions=(40, 140))
+                                   encoding="utf-8", timeout=30, dimensions=(40, 140),
+                                   preexec_fn=default_sigint)
         self.seen = ""
 
     def expect(self, pattern: str, timeout: float = 30) -> str:
