@@ -296,8 +296,6 @@ def _run_task(request: RunRequest, view: RunView, sink: ReportSink) -> int:
     """A task file: synthesise, run the AL, check the goal relations at the end."""
     from robolang.task.synth import verify
 
-    if Path(request.file).is_dir():
-        raise BadInput(f"cannot read {request.file}: it is a folder")
     synthesis = synthesize_file(request.file, request.cell, view)
     if synthesis is None:
         sink.failed("error", "the task could not be synthesised", EXIT_PROGRAM_ERROR)

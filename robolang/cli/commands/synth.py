@@ -11,14 +11,9 @@ from robolang.app.outputs import check_writable, write_output
 
 def run(args: argparse.Namespace) -> int:
     """Synthesise; the program goes to stdout or to ``-o OUT.al``."""
-    from pathlib import Path
-
-    from robolang.app.errors import BadInput
     from robolang.app.running import synthesize_file
     from robolang.cli.commands.run import TerminalView
 
-    if Path(args.file).is_dir():
-        raise BadInput(f"cannot read {args.file}: it is a folder")
     if args.output:
         check_writable(args.output)  # before the synthesis, which can take seconds
     result = synthesize_file(args.file, args.cell, TerminalView())
