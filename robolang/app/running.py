@@ -148,8 +148,31 @@ def _validate(request: RunRequest, dialect: str) -> None:
         raise BadInput("--camera YAW PITCH DISTANCE: the distance (mm) must be positive")
     if request.options.max_sim_time <= 0:
         raise BadInput("--max-sim-time must be positive")
-    if not 1 <= request.options.tick_hz <= 10000:
+    if request.backend == "bullet":
+        _check_physics_tick(request.options.tick_hz)
+    elif not 1 <= request.options.tick_hz <= 10000:
         raise BadInput("--tick-hz must be between 1 and 10000")
+
+
+def physics_hz() -> int:
+    """The PyBullet backend's physics rate (steps per simulated second); imports PyBullet."""
+    from robolang.backends import bullet
+
+    return bullet.PHYSICS_HZ
+
+
+def tick_divisors(rate: int) -> list[int]:
+    """The control tick rates a physics rate of ``rate`` Hz is a whole number of steps of."""
+    return [h for h in range(1, rate + 1) if rate % h == 0]
+
+
+def _check_physics_tick(tick_hz: float) -> None:
+    """On PyBullet a control tick is a whole number of physics steps: ``tick_hz`` divides the rate."""
+    rate = physics_hz()
+    accepted = tick_divisors(rate)
+    if tick_hz not in accepted:  # 480.0, 7.0 and 2.5 are out; 120.0 == 120 is in
+        raise BadInput(f"--tick-hz {tick_hz:g} does not divide the physics rate of {rate} Hz "
+                       f"(--backend bullet): use one of {', '.join(map(str, accepted))}")
 
 
 def load_run_cell(name: str | None, dialect: str, robot: str | None, without: Sequence[str] = ()) -> Cell:

@@ -43,7 +43,9 @@ from robolang.workcell.cell import ArmSpec, Body, Cell, CellError
 with quiet_stdout():  # pybullet's import leaves a C-level banner that would reach stdout/stderr
     import pybullet as p
 
-TIME_STEP = 1.0 / 240.0
+#: The physics rate (Hz) and step; a control tick is a whole number of steps (app.running checks).
+PHYSICS_HZ = 240
+TIME_STEP = 1.0 / PHYSICS_HZ
 SOLVER_ITERATIONS = 50
 #: Finger closing force (N) and finger contact stiffness/damping (soft, per the notes).
 GRIP_FORCE = 20.0
