@@ -274,7 +274,8 @@ def closing_line(title: str, result: RunResult) -> str:
     """The line that ends a run: how it ended, the simulated time and the statements executed."""
     summary = f"{result.sim_time:.3f} s simulated, {result.statements} statements"
     if result.status == "aborted":
-        event = result.events[-1] if result.events else None
+        # the ABORT's own event: the arms' ``stop`` events (they brake to rest) come after it
+        event = next((e for e in reversed(result.events) if e.kind == "abort"), None)
         where = f" at {event.file}:{event.line}" if event else ""
         return f"{title}: aborted{where}: {result.message} ({summary})"
     if result.status == "error":

@@ -1,20 +1,20 @@
 """The PyBullet backend: the cell's arms, hands, bodies and contacts in a physics simulation.
 
-Settings follow the measured notes (docs/pages/simulation.md): 240 Hz steps, 50 solver
-iterations, no sub-steps (they break the force sensor), soft contacts on the fingers and on
-bodies that ask for them, and the wrist sensor tared once at the start with the hand still.
+Settings follow the measured notes (docs/pages/simulation.md): 240 Hz steps, 50 to 300 solver
+iterations as the hands need them (:data:`SOLVER_ITERATIONS`), no sub-steps.
 
-* **Arms** are the DH models' URDFs (with :mod:`robolang.backends.bullet_model`'s gripper),
-  position-controlled to the executor's set-points with the joints' own speed limits.
-* **Wrist sensor**: PyBullet's reaction wrench on the fixed joint between flange and palm,
-  tared, turned into what the environment exerts on the hand, in the station frame, torque
-  about the tool point (the :class:`~robolang.backends.protocol.Backend` convention).
-* **Fingers** close under a force limit and stop on what they meet. A grasped body is held by
-  friction; because friction alone lets a body creep in a fast move, a *grasp assist* fixes it
-  to the palm — but only while both fingers touch the body with a normal force above
-  :data:`GRASP_FORCE` and the hand is not opening. Opening the hand releases it at once.
-* **Collisions**: any contact of an arm link (not the palm or fingers) with another body is an
-  unexpected collision, reported by :meth:`BulletBackend.collisions`.
+* **Solid contacts.** Every contact (table, bodies, arm links, fingers) is stiff unless the cell
+  asks for a softer one: :data:`SOLID_STIFFNESS` per contact point, which keeps a 30 N load
+  within a few tenths of a millimetre of the surface (measured per body kind in the docs). A
+  drilled block collides as the exact convex pieces it can be cut into round its hole, so a
+  shaft pushed against the wall meets a solid, not a shell of triangles it can slip through.
+* **Arms** (:mod:`robolang.backends.bullet_arm`): joints, fingers, the friction-limited grasp,
+  the gravity-compensated wrist sensor.
+* **Watches** after every control tick: a contact deeper than :data:`PENETRATION_LIMIT` (one
+  body inside another) and a wrist load above the sensor's rating are errors; a part that
+  moves fast while nothing holds it, and a part slipping in the hand, are events. Contacts of
+  arm links, hands and fingers with the cell are returned by :meth:`BulletBackend.arm_contacts`
+  for the executor to judge (a guarded move may touch; an unguarded one may not).
 """
 
 from __future__ import annotations
@@ -26,54 +26,55 @@ from pathlib import Path
 
 import numpy as np
 
+from robolang.backends.bullet_arm import BulletArm, matrix_of, pose_of
 from robolang.backends.bullet_model import (
-    FINGER_JOINTS,
-    SENSOR_JOINT,
     block_with_hole_mesh,
     convex_parts,
-    gripper_urdf,
+    drilled_block_pieces,
     pieces_obj,
 )
+from robolang.backends.protocol import ArmContact, PhysicsEvent
 from robolang.backends.quiet import quiet_stdout
 from robolang.spatial.rotation import quaternion_xyzw
 from robolang.spatial.types import FloatArray
 from robolang.workcell import thread as thread_model
-from robolang.workcell.cell import ArmSpec, Body, Cell, CellError
+from robolang.workcell.cell import Body, Cell, CellError
 
 with quiet_stdout():  # pybullet's import leaves a C-level banner that would reach stdout/stderr
     import pybullet as p
 
-#: The physics rate (Hz) and step; a control tick is a whole number of steps (app.running checks).
+#: The physics rate (Hz) and step; a control tick is a whole number of steps.
 PHYSICS_HZ = 240
 TIME_STEP = 1.0 / PHYSICS_HZ
-SOLVER_ITERATIONS = 50
-#: Finger closing force (N) and finger contact stiffness/damping (soft, per the notes).
-GRIP_FORCE = 20.0
-FINGER_STIFFNESS = 1.0e4
-FINGER_DAMPING = 50.0
-FINGER_FRICTION = 1.5
-#: Normal force (N) each finger must press with before the grasp assist holds the body.
-GRASP_FORCE = 2.0
-#: The wrist sensor's low-pass filter (a first-order filter, as real F/T sensors have): without
-#: it a soft contact held at the edge of penetration chatters on and off from step to step.
-SENSOR_TIME_CONSTANT = 0.01
-#: Joint motor force limits (N·m or N): strong enough to track, like a position-controlled arm.
-ARM_FORCE = 2000.0
-POSITION_GAIN = 0.3
-VELOCITY_GAIN = 1.0
+#: Solver iterations per step (the most any arm asks for, robolang.backends.bullet_arm's
+#: BulletArm.iterations): FREE_ITERATIONS while no finger touches anything, SOLVER_ITERATIONS
+#: while one does, GRIP_ITERATIONS while fingers squeeze a part the hold has not taken yet.
+#: Measured: at 50 the squeeze of the seed's 30 g bolt between the fingers does not converge — it
+#: sinks 2-6 mm and ends tilted and off-centre in the hand; at 100 it sinks 0.5 mm and ends
+#: 0.45 mm off-centre; at 300 it sinks 0.3 mm and ends 0.1 mm off-centre, turned 0.03°.
+SOLVER_ITERATIONS = 100
+FREE_ITERATIONS = 50
+GRIP_ITERATIONS = 300
+#: Contact stiffness (N/m per contact point) and damping (N·s/m) of solid contacts. Bullet puts
+#: two bodies' stiffnesses in series, so a single point of contact between two solids yields
+#: 1 × 10⁵ N/m: 0.3 mm under 30 N; a face on a face (four points) 0.08 mm.
+SOLID_STIFFNESS = 2.0e5
+SOLID_DAMPING = 100.0
+#: One body this far inside another (m) is a physically impossible state: a run-time error.
+PENETRATION_LIMIT = 0.002
+#: A finger's pad may be pressed this far into what it squeezes (m): the fingers are rigid in
+#: the simulation, but Bullet's iterative solver lets a light part squeezed between two driven
+#: fingers sink in by up to ~2 mm (measured on the seed's bolt at 20 N per finger), which is
+#: what the rubber pads of a real gripper deform by.
+PAD_PENETRATION_LIMIT = 0.004
+#: A part nothing holds, moving faster than this (m/s), is an event of the report (thrown or dropped).
+FAST_PART_SPEED = 0.25
+#: The collision margin of convex pieces and meshes (m): Bullet's default (~1 mm) would hold a
+#: part visibly above what it rests on (measured: 0.95 mm; with 0.1 mm, 0.05 mm like a box).
+MESH_MARGIN = 1e-4
 
-
-def _pose(t: FloatArray) -> tuple[list[float], list[float]]:
-    """(position, quaternion xyzw) of a 4x4."""
-    m = np.asarray(t, dtype=float)
-    return [float(v) for v in m[:3, 3]], quaternion_xyzw(m[:3, :3])
-
-
-def _matrix(position: object, quaternion: object) -> FloatArray:
-    m = np.eye(4)
-    m[:3, :3] = np.array(p.getMatrixFromQuaternion(quaternion)).reshape(3, 3)
-    m[:3, 3] = np.asarray(position, dtype=float)
-    return m
+_pose = pose_of
+_matrix = matrix_of
 
 
 @dataclass(frozen=True)
@@ -90,6 +91,9 @@ class BulletBackend:
     """A :class:`~robolang.backends.protocol.Backend` on PyBullet (see the module docstring)."""
 
     exact = False
+    physics_hz = PHYSICS_HZ
+    #: solid contacts: the fingertips on the table, several points of 10⁵ N/m each
+    contact_stiffness = 8.0e5
 
     def __init__(self, cell: Cell, gui: bool = False) -> None:
         self.cell = cell
@@ -104,6 +108,10 @@ class BulletBackend:
         self.bodies: dict[str, int] = {}
         self.dynamic: dict[str, int] = {}
         self._com: dict[str, FloatArray] = {}  # GDP bodies: the centre of mass in the solid's frame
+        self.solid_contact = (SOLID_STIFFNESS, SOLID_DAMPING)
+        self._iterations = SOLVER_ITERATIONS  # what the solver runs now (see _step_once)
+        self._events: list[PhysicsEvent] = []
+        self._moving: set[int] = set()  # bodies reported as moving fast, until they are at rest
         self.threads: list[tuple[int, thread_model.Thread]] = []  # threaded holes (body uid, thread)
         self.engaged: dict[tuple[int, int], thread_model.Engagement] = {}
         if cell.table_height is not None:
@@ -116,21 +124,20 @@ class BulletBackend:
                 self.close()
                 raise CellError(f"{cell.source}:{body.line}: body {body.name}: PyBullet cannot build it "
                                 f"({exc})") from None
-        self.arms: dict[str, _Arm] = {}
+        self.arms: dict[str, BulletArm] = {}
         # PyBullet reads a URDF only while loading it: the files live just that long, so that a
         # run killed later leaves nothing behind in the temp folder
         with tempfile.TemporaryDirectory(prefix="robolang-bullet-") as folder:
             for name, spec in cell.arms.items():
                 try:
-                    self.arms[name] = _Arm(self, spec, Path(folder) / f"{name}.urdf")
+                    self.arms[name] = BulletArm(self, spec, Path(folder) / f"{name}.urdf")
                 except ValueError as exc:
                     self.close()
                     raise CellError(f"{cell.source}: arm {name}: {exc}") from None
         self.time = 0.0
-        for _ in range(int(0.25 / TIME_STEP)):  # settle bodies and the hand, then tare
+        for _ in range(int(0.25 / TIME_STEP)):  # settle bodies and the hand
             self._step_once()
-        for arm in self.arms.values():
-            arm.tare()
+        self._events.clear()
 
     # ---- world ----------------------------------------------------------------------------
     def _table(self, height: float) -> None:
@@ -228,7 +235,7 @@ class BulletBackend:
             p.changeDynamics(uid, -1, localInertiaDiagonal=list(body.inertia), physicsClientId=c)
         # meshes collide with a rounding margin; Bullet's default (~1 mm) would hold a part
         # visibly above the table (measured: 0.95 mm; with 0.1 mm, 0.05 mm like a box)
-        p.changeDynamics(uid, -1, collisionMargin=1e-4, physicsClientId=c)
+        p.changeDynamics(uid, -1, collisionMargin=MESH_MARGIN, physicsClientId=c)
         self._contact(uid, body)
         self.names[uid] = body.name
         self.bodies[body.name] = uid
@@ -239,32 +246,29 @@ class BulletBackend:
             self.threads.append((uid, thread_model.of_body(body.pose, body.thread)))
 
     def _contact(self, uid: int, body: Body) -> None:
-        """A body's friction and, when the cell gives them, its soft-contact stiffness and damping."""
-        c = self.client
-        p.changeDynamics(uid, -1, lateralFriction=body.friction, physicsClientId=c)
+        """A body's friction and contact: solid, or as soft as the cell asks."""
+        k, damping = SOLID_STIFFNESS, SOLID_DAMPING
         if body.stiffness is not None:
-            p.changeDynamics(uid, -1, contactStiffness=body.stiffness,
-                             contactDamping=body.damping if body.damping is not None else 100.0,
-                             physicsClientId=c)
+            k = body.stiffness
+            damping = body.damping if body.damping is not None else 100.0
+        p.changeDynamics(uid, -1, lateralFriction=body.friction, contactStiffness=k, contactDamping=damping,
+                         physicsClientId=self.client)
 
     def _add_drilled_block(self, body: Body) -> None:
-        """A static block with a hole: its triangle mesh, for collision and for the look."""
+        """A static block with a hole: its look, and the exact convex pieces it collides as."""
         assert body.hole is not None
         c = self.client
         pos, orn = _pose(body.pose)
         verts, tris = block_with_hole_mesh(body.size, body.hole)
         vis = p.createVisualShape(p.GEOM_MESH, vertices=verts, indices=tris, rgbaColor=body.color,
                                   physicsClientId=c)
-        # one static concave triangle mesh (measured on tornillo.al: faster than the union of 28
-        # convex pieces it can be cut into, 0.8 s against 1.45 s of stepping)
-        shapes = [p.createCollisionShape(p.GEOM_MESH, vertices=verts, indices=tris,
-                                         flags=p.GEOM_FORCE_CONCAVE_TRIMESH, physicsClientId=c)]
-        for k, col in enumerate(shapes):
-            uid = p.createMultiBody(0, col, vis if k == 0 else -1, pos, orn, physicsClientId=c)
-            self._contact(uid, body)
-            self.names[uid] = body.name
-            if k == 0:
-                self.bodies[body.name] = uid
+        obj = pieces_obj(drilled_block_pieces(body.size, body.hole))
+        col = p.createCollisionShape(p.GEOM_MESH, fileName=str(obj), physicsClientId=c)
+        uid = p.createMultiBody(0, col, vis, pos, orn, physicsClientId=c)
+        p.changeDynamics(uid, -1, collisionMargin=MESH_MARGIN, physicsClientId=c)
+        self._contact(uid, body)
+        self.names[uid] = body.name
+        self.bodies[body.name] = uid
 
     # ---- protocol -------------------------------------------------------------------------
     def joint_positions(self, arm: str) -> FloatArray:
@@ -290,23 +294,99 @@ class BulletBackend:
         return float(left[0]), float(right[0])
 
     def step(self, dt: float) -> None:
-        """Advance by ``dt`` (a whole number of physics steps)."""
+        """Advance by ``dt`` (a whole number of physics steps), then watch the contacts and parts."""
         for _ in range(max(1, round(dt / TIME_STEP))):
             self._step_once()
+        self._watch()
 
     def _step_once(self) -> None:
         if self.threads:
             self._thread_torques()
+        iterations = max(arm.iterations() for arm in self.arms.values()) if self.arms else FREE_ITERATIONS
+        if iterations != self._iterations:
+            self._iterations = iterations
+            p.setPhysicsEngineParameter(numSolverIterations=iterations, physicsClientId=self.client)
         p.stepSimulation(physicsClientId=self.client)
         self.time += TIME_STEP
         for arm in self.arms.values():
-            arm.after_step()
+            arm.after_step(TIME_STEP)
+
+    # ---- watches ------------------------------------------------------------------------------
+    def event(self, kind: str, text: str, code: str | None = None) -> None:
+        """Note an event of the physics for the executor (``code``: a run-time error that ends the run)."""
+        self._events.append(PhysicsEvent(kind, text, code))
+
+    def events(self) -> list[PhysicsEvent]:
+        """The events since the last call (slips, fast parts, penetrations, overloads)."""
+        out, self._events = self._events, []
+        return out
+
+    def released(self, body: int) -> None:
+        """A hand let go of ``body``: watch it for being thrown."""
+        self._moving.discard(body)
+
+    def _watch(self) -> None:
+        c = self.client
+        deepest: dict[tuple[int, int], float] = {}
+        for cp in p.getContactPoints(physicsClientId=c):
+            a, b, depth = cp[1], cp[2], -cp[8]
+            if depth > PENETRATION_LIMIT and a != b and depth > self._limit(a, cp[3], b, cp[4]):
+                key = (min(a, b), max(a, b))
+                deepest[key] = max(deepest.get(key, 0.0), depth)
+        for (a, b), depth in sorted(deepest.items()):
+            if a not in self.dynamic.values() and b in self.dynamic.values():
+                a, b = b, a  # the movable one is inside the fixed one
+            self.event("penetration", f"{self._name(a)} is {depth * 1000:.1f} mm inside {self._name(b)} "
+                       f"(more than the {PENETRATION_LIMIT * 1000:.0f} mm a solid contact allows)", "E718")
+        held = {arm.grasp.body for arm in self.arms.values() if arm.grasp is not None}
+        for name, uid in self.dynamic.items():
+            if uid in held:
+                self._moving.discard(uid)
+                continue
+            speed = float(np.linalg.norm(p.getBaseVelocity(uid, physicsClientId=c)[0]))
+            if speed > FAST_PART_SPEED and uid not in self._moving:
+                self._moving.add(uid)
+                self.event("moving", f"{name} moves at {speed * 1000:.0f} mm/s with nothing holding it")
+            elif speed < 0.2 * FAST_PART_SPEED:
+                self._moving.discard(uid)
+        for arm in self.arms.values():
+            self._rating(arm)
+
+    def _rating(self, arm: BulletArm) -> None:
+        """A wrist load above the sensor's rating ends the run."""
+        w = arm.wrench()
+        force, torque = arm.spec.sensor_rating
+        if float(np.dot(w[:3], w[:3])) <= force * force and float(np.dot(w[3:], w[3:])) <= torque * torque:
+            return  # within the rating along any axis (no axis reads more than the magnitude)
+        local = arm.in_hand_axes(w)
+        f, t = float(np.max(np.abs(local[:3]))), float(np.max(np.abs(local[3:])))
+        if f > force or t > torque:
+            what = f"a force of {f:.0f} N (rated {force:.0f} N)" if f > force else \
+                f"a torque of {t:.1f} N·m (rated {torque:.1f} N·m)"
+            self.event("overload", f"{arm.spec.name}'s wrist sensor overloaded: {what}", "E719")
+
+    def _limit(self, a: int, link_a: int, b: int, link_b: int) -> float:
+        for arm in self.arms.values():
+            if (a == arm.uid and link_a in arm.fingers) or (b == arm.uid and link_b in arm.fingers):
+                return PAD_PENETRATION_LIMIT
+        return PENETRATION_LIMIT
+
+    def _name(self, uid: int) -> str:
+        return self.names.get(uid, str(uid))
+
+    def arm_contacts(self) -> list[ArmContact]:
+        """Contacts of arm links, palms and fingers with the cell (not with the part held)."""
+        out = []
+        for arm in self.arms.values():
+            for link, other, force, speed, approach, hand in arm.contacts():
+                out.append(ArmContact(link, self._name(other), force, speed, approach, hand))
+        return out
 
     def _thread_torques(self) -> None:
         """Each threaded hole's torque on the bolt in it (see robolang.workcell.thread)."""
         c = self.client
         poses = self.object_poses()
-        holder = {arm.grasp[1]: arm for arm in self.arms.values() if arm.grasp is not None}
+        holder = {arm.grasp.body: arm for arm in self.arms.values() if arm.grasp is not None}
         for hole_uid, thr in self.threads:
             for name, uid in self.dynamic.items():
                 pose = poses[name]
@@ -327,8 +407,11 @@ class BulletBackend:
                     # on to nothing (neither the holding link nor the wrist sensor sees it), so the
                     # thread's torque goes to the hand that holds the bolt, which the rigid grasp
                     # makes the same thing
-                    p.applyExternalTorque(arm.uid, arm.sensor, thread_model.torque_vector(torque).tolist(),
-                                          p.WORLD_FRAME, physicsClientId=c)
+                    vector = thread_model.torque_vector(torque)
+                    p.applyExternalTorque(arm.uid, arm.sensor, vector.tolist(), p.WORLD_FRAME,
+                                          physicsClientId=c)
+                    # the wrist sensor feels it, though no contact carries it
+                    arm.applied_torque = arm.applied_torque + vector
                 else:  # self-locking: a bolt let go does not unwind
                     lin, ang = p.getBaseVelocity(uid, physicsClientId=c)
                     p.resetBaseVelocity(uid, lin, [ang[0], ang[1], 0.0], physicsClientId=c)
@@ -368,13 +451,6 @@ class BulletBackend:
             out[name] = m
         return out
 
-    def collisions(self) -> list[tuple[str, str]]:
-        """Unexpected contacts: (arm link, other body) pairs touching after the last step."""
-        out = []
-        for arm in self.arms.values():
-            out += arm.collisions()
-        return out
-
     def render(self, width: int, height: int, camera: Camera | None = None) -> np.ndarray:
         """The scene as an RGB image (h, w, 3) from ``camera``, rendered headless (TinyRenderer)."""
         cam = camera or self.default_camera()
@@ -407,178 +483,3 @@ class BulletBackend:
             except p.error:
                 pass
             self.client = -1
-
-
-class _Arm:
-    """One arm in the simulation: joints, gripper, wrist sensor, grasp assist."""
-
-    def __init__(self, world: BulletBackend, spec: ArmSpec, urdf_path: Path) -> None:
-        self.world = world
-        self.spec = spec
-        self.robot = spec.robot
-        c = world.client
-        hi = spec.hand_range[1]
-        urdf_path.write_text(gripper_urdf(self.robot, hi), encoding="utf-8")
-        pos, orn = _pose(self.robot.base)
-        self.uid = p.loadURDF(str(urdf_path), pos, orn, useFixedBase=True,
-                              flags=p.URDF_USE_INERTIA_FROM_FILE, physicsClientId=c)
-        world.names[self.uid] = spec.name
-        index = {p.getJointInfo(self.uid, j, physicsClientId=c)[1].decode(): j
-                 for j in range(p.getNumJoints(self.uid, physicsClientId=c))}
-        self.link_names = {j: p.getJointInfo(self.uid, j, physicsClientId=c)[12].decode()
-                           for j in range(p.getNumJoints(self.uid, physicsClientId=c))}
-        self.joints = [index[f"joint{i + 1}"] for i in range(self.robot.dof)]
-        self.sensor = index[SENSOR_JOINT]
-        self.fingers = [index[n] for n in FINGER_JOINTS]
-        self.tool_link = index["tool_joint"]
-        self.hand_links = {self.sensor, *self.fingers, self.tool_link}
-        p.enableJointForceTorqueSensor(self.uid, self.sensor, True, physicsClientId=c)
-        for f in self.fingers:
-            p.changeDynamics(self.uid, f, lateralFriction=FINGER_FRICTION, contactStiffness=FINGER_STIFFNESS,
-                             contactDamping=FINGER_DAMPING, physicsClientId=c)
-        q0 = self.robot.posture(spec.start)
-        for j, v in zip(self.joints, q0, strict=True):
-            p.resetJointState(self.uid, j, float(v), physicsClientId=c)
-        self.target = q0.copy()
-        self.grip_target = hi
-        for f in self.fingers:
-            p.resetJointState(self.uid, f, hi / 2, physicsClientId=c)
-        self.forces = [ARM_FORCE] * self.robot.dof
-        self.velocity = [j.max_velocity for j in self.robot.joints]
-        self._apply()
-        self._tare = np.zeros(6)
-        self._filtered = np.zeros(6)
-        self._last_opening = hi
-        self._history: list[float] = []
-        self.grasp: tuple[int, int] | None = None  # (constraint, body)
-
-    def _apply(self) -> None:
-        self._apply_arm()
-        self._apply_fingers()
-
-    def _apply_arm(self) -> None:
-        c = self.world.client
-        p.setJointMotorControlArray(self.uid, self.joints, p.POSITION_CONTROL,
-                                    targetPositions=[float(v) for v in self.target],
-                                    forces=self.forces, positionGains=[POSITION_GAIN] * len(self.joints),
-                                    velocityGains=[VELOCITY_GAIN] * len(self.joints), physicsClientId=c)
-
-    def _apply_fingers(self) -> None:
-        c = self.world.client
-        half = self.grip_target / 2
-        p.setJointMotorControlArray(self.uid, self.fingers, p.POSITION_CONTROL,
-                                    targetPositions=[half, half], forces=[GRIP_FORCE, GRIP_FORCE],
-                                    positionGains=[0.05, 0.05], physicsClientId=c)
-
-    def positions(self) -> FloatArray:
-        states = p.getJointStates(self.uid, self.joints, physicsClientId=self.world.client)
-        return np.array([s[0] for s in states])
-
-    def command(self, q: FloatArray) -> None:
-        self.target = q
-        self._apply_arm()
-
-    def command_gripper(self, opening: float) -> None:
-        lo, hi = self.spec.hand_range
-        self.grip_target = min(max(opening, lo), hi)
-        if self.grasp is not None and self.grip_target > self._last_opening + 1e-4:
-            self._release()
-        self._history.clear()
-        self._apply_fingers()
-
-    def opening(self) -> float:
-        states = p.getJointStates(self.uid, self.fingers, physicsClientId=self.world.client)
-        return float(states[0][0] + states[1][0])
-
-    def gripper(self) -> tuple[float, bool]:
-        now = self.opening()
-        at_goal = abs(now - self.grip_target) < 2e-4
-        # stopped on something: over the last 50 ms the fingers moved less than 0.2 mm
-        window = self._history[-12:]
-        stalled = len(window) == 12 and max(window) - min(window) < 2e-4
-        return now, not (at_goal or stalled)
-
-    def after_step(self) -> None:
-        alpha = TIME_STEP / (SENSOR_TIME_CONSTANT + TIME_STEP)
-        self._filtered += alpha * (self._raw_wrench() - self._tare - self._filtered)
-        now = self.opening()
-        self._history.append(now)
-        del self._history[:-24]
-        self._last_opening = now
-        self._grasp_assist()
-
-    def _finger_contacts(self) -> list[dict[int, float]]:
-        c = self.world.client
-        out = []
-        for f in self.fingers:
-            by_body: dict[int, float] = {}
-            for cp in p.getContactPoints(bodyA=self.uid, linkIndexA=f, physicsClientId=c):
-                if cp[2] != self.uid and cp[9] > 0:
-                    by_body[cp[2]] = by_body.get(cp[2], 0.0) + cp[9]
-            out.append(by_body)
-        return out
-
-    def _grasp_assist(self) -> None:
-        if self.grasp is not None or self.grip_target > self._last_opening - 1e-4:
-            return  # holding already, or the hand is not closing on anything
-        left, right = self._finger_contacts()
-        for body in set(left) & set(right):
-            if body in self.world.dynamic.values() and left[body] > GRASP_FORCE and right[body] > GRASP_FORCE:
-                c = self.world.client
-                # constraint frames are relative to the links' centres of mass (getLinkState [0], [1])
-                palm = p.getLinkState(self.uid, self.sensor, computeForwardKinematics=1, physicsClientId=c)
-                palm_t = _matrix(palm[0], palm[1])
-                obj_t = _matrix(*p.getBasePositionAndOrientation(body, physicsClientId=c))
-                rel = np.linalg.inv(palm_t) @ obj_t
-                pos, orn = _pose(rel)
-                cid = p.createConstraint(self.uid, self.sensor, body, -1, p.JOINT_FIXED, [0, 0, 0],
-                                         pos, [0, 0, 0], orn, physicsClientId=c)
-                p.changeConstraint(cid, maxForce=200.0, physicsClientId=c)
-                self.grasp = (cid, body)
-                return
-
-    def _release(self) -> None:
-        if self.grasp is not None:
-            p.removeConstraint(self.grasp[0], physicsClientId=self.world.client)
-            self.grasp = None
-
-    def _raw_wrench(self) -> FloatArray:
-        state = p.getJointState(self.uid, self.sensor, physicsClientId=self.world.client)
-        return np.array(state[2], dtype=float)
-
-    def tare(self) -> None:
-        self._tare = self._raw_wrench()
-        self._filtered = np.zeros(6)
-
-    def wrench(self) -> FloatArray:
-        c = self.world.client
-        raw = self._filtered
-        palm = p.getLinkState(self.uid, self.sensor, computeForwardKinematics=1, physicsClientId=c)
-        # the reaction is what the flange exerts on the hand, in the palm (child link) frame;
-        # with the hand at rest, the environment exerts the opposite
-        r = np.array(p.getMatrixFromQuaternion(palm[5])).reshape(3, 3)
-        force = -(r @ raw[:3])
-        moment = -(r @ raw[3:])
-        tool = p.getLinkState(self.uid, self.tool_link, computeForwardKinematics=1, physicsClientId=c)
-        lx, ly, lz = (a - b for a, b in zip(palm[4], tool[4], strict=True))
-        fx, fy, fz = force
-        # the moment about the tool point: M_palm + lever × F (written out: np.cross costs ~50 µs)
-        shifted = moment + np.array([ly * fz - lz * fy, lz * fx - lx * fz, lx * fy - ly * fx])
-        return np.concatenate([force, shifted])
-
-    def pinch(self) -> tuple[float, float]:
-        left, right = self._finger_contacts()
-        return sum(left.values()), sum(right.values())
-
-    def collisions(self) -> list[tuple[str, str]]:
-        c = self.world.client
-        out = []
-        for cp in p.getContactPoints(bodyA=self.uid, physicsClientId=c):
-            link, other = cp[3], cp[2]
-            if link in self.hand_links or other == self.uid or cp[9] <= 0:
-                continue
-            if self.grasp is not None and other == self.grasp[1]:
-                continue
-            name = "base" if link < 0 else self.link_names.get(link, str(link))
-            out.append((f"{self.spec.name}.{name}", self.world.names.get(other, str(other))))
-        return sorted(set(out))

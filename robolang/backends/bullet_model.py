@@ -252,3 +252,60 @@ def convex_parts(verts: FloatArray, tris: np.ndarray) -> Path:
     tmp.replace(out)  # atomic: two processes may decompose at once
     source.unlink(missing_ok=True)
     return out
+
+
+#: Sides of the polygon a drilled hole collides as. It is circumscribed about the hole's circle, so
+#: a shaft meets the wall at the hole's true radius (the flats) and has a little more room at the
+#: corners (16 sides: 2 % of the radius, 0.15 mm for the seed's 0.6 in hole).
+HOLE_SIDES = 16
+#: A blind hole's floor this close to the block's bottom (m) is a through hole: a slab under a
+#: micrometre thick is no solid Bullet can collide with.
+BLIND_MIN = 1e-6
+
+
+def drilled_block_pieces(size: tuple[float, float, float], hole: tuple[float, float, float, float],
+                         sides: int = HOLE_SIDES) -> list[FloatArray]:
+    """An exact convex decomposition of a block with a blind vertical hole: each piece's corners.
+
+    Bullet collides a moving body with a static triangle mesh face by face, so a shaft pushed
+    sideways into a wall can end up inside it, where the faces push it further in. Convex pieces
+    are solid. Piece *i* is the part of the block between the rays from the hole's centre
+    through polygon corners *i* and *i+1*, beyond that polygon side: the intersection of a wedge,
+    the box and a half-plane, so convex (its corners: the side's two ends, where the rays leave the
+    box, and the box corners between the rays). Below a blind hole's floor, one more piece: the
+    polygon's prism. Hand-written: no solid-geometry library cuts a solid into convex pieces
+    exactly (V-HACD approximates).
+    """
+    check_drilled_block(size, hole)
+    if sides < 8 or sides % 4:
+        # a flat must face each axis, or a corner of the polygon can stick out of the box
+        raise ValueError(f"a drilled hole's polygon needs a multiple of 4 sides, at least 8 (got {sides})")
+    sx, sy, sz = (v / 2 for v in size)
+    diameter, depth, hx, hy = hole
+    r = diameter / 2 / math.cos(math.pi / sides)
+    box = [(sx, sy), (-sx, sy), (-sx, -sy), (sx, -sy)]
+
+    def exit_point(a: float) -> tuple[float, float]:
+        c, s = math.cos(a), math.sin(a)
+        tx = ((sx if c > 0 else -sx) - hx) / c if abs(c) > 1e-12 else math.inf
+        ty = ((sy if s > 0 else -sy) - hy) / s if abs(s) > 1e-12 else math.inf
+        t = min(tx, ty)
+        return hx + t * c, hy + t * s
+
+    angles = [2 * math.pi * (i + 0.5) / sides for i in range(sides)]  # a flat faces each axis
+    corners = [(hx + r * math.cos(a), hy + r * math.sin(a)) for a in angles]
+    pieces: list[FloatArray] = []
+    for i in range(sides):
+        a0, a1 = angles[i], angles[(i + 1) % sides] + (2 * math.pi if i == sides - 1 else 0.0)
+        plan = [corners[i], corners[(i + 1) % sides], exit_point(a1), exit_point(a0)]
+        for cx, cy in box:
+            a = math.atan2(cy - hy, cx - hx) % (2 * math.pi)
+            if a < a0:
+                a += 2 * math.pi
+            if a0 < a < a1:
+                plan.append((cx, cy))
+        pieces.append(np.array([(x, y, z) for x, y in plan for z in (-sz, sz)]))
+    floor = sz - depth
+    if floor > -sz + BLIND_MIN:
+        pieces.append(np.array([(x, y, z) for x, y in corners for z in (-sz, floor)]))
+    return pieces

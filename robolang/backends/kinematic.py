@@ -14,6 +14,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from robolang.backends.protocol import ArmContact, PhysicsEvent
 from robolang.spatial.types import FloatArray
 from robolang.workcell.cell import Cell
 
@@ -25,6 +26,8 @@ class KinematicBackend:
 
     def __init__(self, cell: Cell) -> None:
         self.cell = cell
+        # the stiffest scripted surface (the force a tool feels grows linearly with its depth)
+        self.contact_stiffness = max((s.stiffness for s in cell.surfaces), default=2.0e4)
         self._q = {
             name: np.array(a.robot.posture(a.start), dtype=np.float64) for name, a in cell.arms.items()
         }
@@ -106,8 +109,12 @@ class KinematicBackend:
         if held is not None:
             self._stale.add(held[0])
 
-    def collisions(self) -> list[tuple[str, str]]:
+    def arm_contacts(self) -> list[ArmContact]:
         """Without bodies nothing collides."""
+        return []
+
+    def events(self) -> list[PhysicsEvent]:
+        """No physics, no events."""
         return []
 
     def object_poses(self) -> Mapping[str, FloatArray]:

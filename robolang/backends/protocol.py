@@ -3,9 +3,40 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import Protocol
 
 from robolang.spatial.types import FloatArray
+
+
+@dataclass(frozen=True)
+class ArmContact:
+    """An arm's link touching the cell.
+
+    The link (``barm.link3``, ``barm.finger_left``), the other body, the normal force (N), the
+    link's speed (m/s), how fast it moves into the other body (m/s; 0 when it moves away), and
+    whether the link is part of the hand.
+    """
+
+    link: str
+    other: str
+    force: float
+    speed: float
+    approach: float
+    hand: bool
+
+
+@dataclass(frozen=True)
+class PhysicsEvent:
+    """Something the physics did that the run reports.
+
+    ``kind`` (``slip``, ``moving``, ``penetration``, ``overload``), a sentence, and the run-time
+    error code when it ends the run.
+    """
+
+    kind: str
+    text: str
+    code: str | None = None
 
 
 class Backend(Protocol):
@@ -18,6 +49,9 @@ class Backend(Protocol):
     """
 
     exact: bool
+    #: The stiffness (N/m) a contact under force control can be expected to have: the force
+    #: loop's gain in contact is set for it (robolang.runtime.executor.compliance).
+    contact_stiffness: float
 
     def joint_positions(self, arm: str) -> FloatArray:
         """The arm's measured joint values, shape (n,)."""
@@ -62,8 +96,12 @@ class Backend(Protocol):
         """The program unfixed frame ``name``."""
         ...
 
-    def collisions(self) -> list[tuple[str, str]]:
-        """Unexpected contacts after the last step: (arm link, other body) pairs."""
+    def arm_contacts(self) -> list[ArmContact]:
+        """Contacts of the arms' links, palms and fingers with the cell after the last step."""
+        ...
+
+    def events(self) -> list[PhysicsEvent]:
+        """What the physics reported since the last call."""
         ...
 
     def object_poses(self) -> Mapping[str, FloatArray]:

@@ -45,6 +45,15 @@ _IDENTITY: Matrix4 = ((1.0, 0.0, 0.0, 0.0), (0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 1.0
                       (0.0, 0.0, 0.0, 1.0))
 
 
+#: A joint's stop deceleration when its model file gives none: this many times its planning
+#: acceleration (no shipped model has a datasheet figure; industrial arms brake at about two to
+#: three times the acceleration they plan with, category-1 stop).
+STOP_ACCELERATION_FACTOR = 2.5
+#: A joint's stop jerk when its model file gives none: the stop deceleration reached in this
+#: time (s) from zero, so that braking is nearly v²/(2·a_stop); at least the planning jerk.
+STOP_JERK_TIME = 0.01
+
+
 class RobotModelError(ValueError):
     """A robot model file (or name) is wrong; ``str()`` is a one-line message with file:line."""
 
@@ -61,6 +70,18 @@ class Joint:
     max_acceleration: float
     max_jerk: float
     mass: float
+    #: Braking (STOP, a tripped monitor, ABORT, an error, Ctrl-C): the deceleration and jerk the
+    #: controller stops with, above the planning limits (see :data:`STOP_ACCELERATION_FACTOR`).
+    stop_acceleration: float = math.nan
+    stop_jerk: float = math.nan
+
+    def __post_init__(self) -> None:
+        # a Joint made without stop limits (in code) gets the documented defaults
+        if math.isnan(self.stop_acceleration):
+            object.__setattr__(self, "stop_acceleration", STOP_ACCELERATION_FACTOR * self.max_acceleration)
+        if math.isnan(self.stop_jerk):
+            object.__setattr__(self, "stop_jerk",
+                               max(self.stop_acceleration / STOP_JERK_TIME, self.max_jerk))
 
     @property
     def unit(self) -> str:
@@ -320,7 +341,7 @@ def load_robot_file(path: Path) -> Robot:
 #: The keys of a model file and of its [[joint]] tables.
 MODEL_KEYS = ("name", "title", "length_unit", "angle_unit", "ik", "base", "tool", "joint", "postures")
 JOINT_KEYS = ("name", "type", "theta", "alpha", "a", "d", "offset", "range", "max_velocity",
-              "max_acceleration", "max_jerk", "mass")
+              "max_acceleration", "max_jerk", "stop_acceleration", "stop_jerk", "mass")
 #: The ``ik`` key's values (robolang.kinematics.ik.closed_form; ``numeric`` for any arm).
 IK_SOLVERS = ("numeric", "puma560", "stanford", "cartesian", "cylindrical", "planar2")
 _NAME = r"[A-Za-z0-9_][A-Za-z0-9_.+-]*"
@@ -408,15 +429,30 @@ def _joint(i: int, jd: object, jp: Place, length: units.Unit, angle: units.Unit)
         offset=num("offset", var_range, var.scale, var.name, 0),
     )
     per_s = f"{var.name}/s"
+    acceleration = num("max_acceleration", RATE, var.scale, per_s + "²", 2.0)
+    jerk = num("max_jerk", RATE, var.scale, per_s + "³", 20.0)
+    stop_acceleration = (num("stop_acceleration", RATE, var.scale, per_s + "²")
+                         if "stop_acceleration" in jd else STOP_ACCELERATION_FACTOR * acceleration)
+    stop_jerk = (num("stop_jerk", RATE, var.scale, per_s + "³") if "stop_jerk" in jd
+                 else max(stop_acceleration / STOP_JERK_TIME, jerk))
+    # braking is at least as hard as planned motion (a stop must not take longer than a plan's)
+    for key, stop_value, plan_value, plan_key, unit in (
+            ("stop_acceleration", stop_acceleration, acceleration, "max_acceleration", per_s + "²"),
+            ("stop_jerk", stop_jerk, jerk, "max_jerk", per_s + "³")):
+        if stop_value < plan_value * (1 - 1e-12):
+            raise RobotModelError(f"{jp.at()}: {key} must be at least {plan_key} "
+                                  f"({stop_value / var.scale:g} < {plan_value / var.scale:g} {unit})")
     joint = Joint(
         name=text_value(jd.get("name", f"joint{i + 1}"), jp.at(), "name", error=RobotModelError),
         joint_type=jtype,
         lower=lo,
         upper=hi,
         max_velocity=num("max_velocity", RATE, var.scale, per_s, 1.0),
-        max_acceleration=num("max_acceleration", RATE, var.scale, per_s + "²", 2.0),
-        max_jerk=num("max_jerk", RATE, var.scale, per_s + "³", 20.0),
+        max_acceleration=acceleration,
+        max_jerk=jerk,
         mass=num("mass", LINK_MASS, 1.0, "kg", 1.0),
+        stop_acceleration=stop_acceleration,
+        stop_jerk=stop_jerk,
     )
     return row, joint
 

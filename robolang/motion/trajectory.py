@@ -100,6 +100,19 @@ def limits_of(robot: Any, scale: float = 1.0) -> Limits:
     )
 
 
+def stop_limits_of(robot: Any) -> Limits:
+    """A robot's braking limits: its joints' velocity limits, stop decelerations and stop jerks.
+
+    Braking (:func:`brake`) with these stops harder than any planned motion (the model's
+    ``stop_acceleration`` ≥ ``max_acceleration``); no position range (a brake has no target).
+    """
+    return Limits(
+        np.array([j.max_velocity for j in robot.joints]),
+        np.array([j.stop_acceleration for j in robot.joints]),
+        np.array([j.stop_jerk for j in robot.joints]),
+    )
+
+
 class Segment(Protocol):
     """A piece of a trajectory: ``ruckig.Trajectory`` or :class:`PathProfile`."""
 
@@ -527,7 +540,12 @@ def _hold(q: FloatArray, limits: Limits, duration: float) -> Trajectory:
 
 
 def brake(q: FloatArray, qd: FloatArray, qdd: FloatArray, limits: Limits) -> Trajectory:
-    """The quickest stop from the state (q, qd, qdd) within the limits (no target position)."""
+    """The quickest stop from the state (q, qd, qdd) within the limits (no target position).
+
+    Give it :func:`stop_limits_of` for a controller's stop. The joints reach rest together
+    (ruckig's time synchronisation), so the arm keeps its direction in joint space; each
+    joint's distance is about ``v²/(2·a)`` plus ``v·a/(2·j)`` for the jerk ramp.
+    """
     n = limits.dof
     inp = ruckig.InputParameter(n)
     inp.control_interface = ruckig.ControlInterface.Velocity

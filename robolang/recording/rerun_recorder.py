@@ -15,7 +15,9 @@ Entity paths and timelines (fixed, so that tools and tests can rely on them):
   ``a > b`` (or <, ≥, ≤) as (a, b), an AML monitor as (reading, low, high), in SI or the AML
   sensor's unit; ``<name>`` is the monitor's label or ``line<N>``, an AML sensor's name;
 * ``/log/program`` — every executed statement (``file:line  text``), ``/log/print`` — PRINT and
-  PROMPT, ``/log/monitors`` — monitor trips, ``/log/diagnostics`` — errors, with the ABORT.
+  PROMPT, ``/log/monitors`` — monitor trips, ``/log/diagnostics`` — errors, with the ABORT
+  (level ERROR), warnings and the physics' ``slip`` and ``moving`` events (WARN), and the arms'
+  ``stop`` events, an arm braked to rest (INFO).
 
 Samples are buffered and sent in columns (``send_columns``) when the recording closes, so
 recording costs little per tick. The recording is closed (flushed, complete) however the run
@@ -35,6 +37,9 @@ import numpy as np
 from robolang.recording.protocol import ArmSample, Event
 from robolang.spatial.types import FloatArray
 from robolang.workcell.cell import ArmSpec, Cell
+
+#: The text-log level of the events logged to ``/log/diagnostics`` (the others: ERROR).
+LEVELS = {"stop": "INFO", "note": "INFO", "warning": "WARN", "slip": "WARN", "moving": "WARN"}
 
 
 def _prefixed_urdf(xml: str, arm: str) -> str:
@@ -168,8 +173,9 @@ class RerunRecorder:
         elif event.kind == "monitor":
             self.rec.log("/log/monitors", rr.TextLog(f"{where}  {event.text}", level=rr.TextLogLevel.WARN))
         else:
+            level = LEVELS.get(event.kind, "ERROR")
             self.rec.log("/log/diagnostics", rr.TextLog(f"{where}  {event.kind}: {event.text}",
-                                                        level=rr.TextLogLevel.ERROR))
+                                                        level=getattr(rr.TextLogLevel, level)))
 
     def close(self) -> None:
         """Send the buffered columns, flush and close the file."""

@@ -65,10 +65,10 @@ class Repl:
 
     # ---- events as they happen -------------------------------------------------------
     def on_event(self, event: RunEvent) -> None:
-        """Show PRINT output, PROMPT text and monitor trips while an input runs."""
+        """Show PRINT output, PROMPT text, monitor trips, stops, slips and loose parts as they come."""
         if event.kind in ("print", "prompt"):
             self.write(event.text)
-        elif event.kind == "monitor":
+        elif event.kind in ("monitor", "stop", "slip", "moving"):
             self.write(f"** {event.text}")
 
     # ---- one entry -------------------------------------------------------------------

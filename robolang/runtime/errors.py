@@ -26,8 +26,10 @@ RUNTIME_CODES: dict[str, str] = {
     "E713": "the program names an arm or hand the workcell does not have",
     "E714": "an affixment error (moving or assigning a frame that is not free to move)",
     "E715": "an AML monitor or motion argument of the wrong kind",
-    "E716": "an arm link collides with the cell (other than the hand's intended contacts)",
+    "E716": "an arm link collides with the cell, or the hand does during a move with no force monitor",
     "E717": "a statement nests expressions more deeply than the executor can follow",
+    "E718": "one body is pushed inside another, deeper than a solid contact allows",
+    "E719": "the wrist force or torque exceeds the sensor's rating",
 }
 
 

@@ -46,6 +46,12 @@ def execute(
     if (snapshot is not None or video is not None) and backend != "bullet":
         raise ValueError("pictures (snapshot, video) need the PyBullet backend")
     world = make_backend(cell, backend, gui)
+    rate = getattr(world, "physics_hz", None)
+    tick = (options or RunOptions()).tick_hz
+    if rate is not None and not float(rate / tick).is_integer():
+        world.close()
+        raise ValueError(f"a control tick of {tick:g} Hz is not a whole number of the "
+                         f"backend's {rate} Hz physics steps")
     parts: list[Recorder] = []
     view: Any = None
     try:

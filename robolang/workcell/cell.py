@@ -28,6 +28,8 @@ from robolang.spatial.types import FloatArray
 from robolang.tomlfile import Place, header_line, read_toml, table_lines, unknown_keys
 from robolang.workcell.bodies import read_body
 from robolang.workcell.parts import (
+    SENSOR_FORCE_RATING,
+    SENSOR_TORQUE_RATING,
     ArmSpec as ArmSpec,
     Body as Body,
     CellError as CellError,
@@ -47,7 +49,7 @@ class Cell:
     source: str
     bodies: tuple[Body, ...] = ()
     table_height: float | None = None  # a static table top at this z (PyBullet backend)
-    table_contact: tuple[float, float] = (2.5e3, 25.0)  # its contact stiffness N/m, damping N·s/m
+    table_contact: tuple[float, float] = (2.0e5, 100.0)  # its contact stiffness N/m, damping N·s/m
     frames: Mapping[str, FloatArray] = field(default_factory=dict)  # named frames → predeclared FRAMEs
 
     def without(self, body: str) -> Cell:
@@ -86,7 +88,8 @@ def load_cell(name: str) -> Cell:
 #: The keys of each table (a key the table does not have is an error, not ignored).
 CELL_KEYS = ("name", "title", "length_unit", "angle_unit", "table_height", "table_stiffness_N_per_mm",
              "table_damping_N_s_per_mm", "arm", "surface", "body", "frames")
-ARM_KEYS = ("name", "hand", "robot", "base", "tool", "start", "park", "hand_opening", "finger_speed")
+ARM_KEYS = ("name", "hand", "robot", "base", "tool", "start", "park", "hand_opening", "finger_speed",
+            "sensor_force_N", "sensor_torque_N_m")
 SURFACE_KEYS = ("name", "height", "stiffness_N_per_mm", "region", "holes")
 
 def load_cell_file(path: Path) -> Cell:
@@ -117,7 +120,7 @@ def _cell(data: dict[str, Any], path: Path, place: Place, arm_lines: list[int], 
         names[low] = f"{what} {name!r} (line {where.key_line(key)})"
 
     table = None if "table_height" not in data else top.number("table_height")
-    contact = (top.number("table_stiffness_N_per_mm", 2.5), top.number("table_damping_N_s_per_mm", 0.025))
+    contact = (top.number("table_stiffness_N_per_mm", 200.0), top.number("table_damping_N_s_per_mm", 0.1))
     if table is not None:
         names["table"] = "the table (table_height)"
     arms: dict[str, ArmSpec] = {}
@@ -190,7 +193,10 @@ def _arm(t: CellTable, folder: Path) -> ArmSpec:
     speed = t.number("finger_speed", 0.1 / t.length.scale)
     default_hand = name[0] + "hand" if name.endswith("arm") else name + "_hand"
     hand = t.text("hand", default_hand, NAME, "a program name (a letter, then letters, digits, _)").lower()
-    return ArmSpec(name, hand, model, t.text("start", "park"), t.text("park", "park"), (lo, hi), speed)
+    rating = (t.number("sensor_force_N", SENSOR_FORCE_RATING),
+              t.number("sensor_torque_N_m", SENSOR_TORQUE_RATING))
+    return ArmSpec(name, hand, model, t.text("start", "park"), t.text("park", "park"), (lo, hi), speed,
+                   rating)
 
 
 def _surface(t: CellTable) -> Surface:

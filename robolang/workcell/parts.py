@@ -22,6 +22,7 @@ MASS = Range(0.0, 1e4, "a mass from 0 (static) to 10000 kg")
 MIN_MASS = 1e-6
 FRICTION = Range(0.0, 10.0, "a friction coefficient from 0 to 10")
 STIFFNESS = Range(1.0, 1e9, "a stiffness from 0.001 to 1e6 N/mm")
+RATING = Range(1e-3, 1e6, "a sensor rating from 0.001 to 1e6 (N or N·m)")
 DAMPING = Range(0.0, 1e9, "a damping from 0 to 1e6 N·s/mm")
 COLOUR = Range(0.0, 1.0, "a colour component from 0 to 1")
 FINGER_SPEED = Range(1e-4, 10.0, "a speed from 0.1 mm/s to 10 m/s")
@@ -35,6 +36,13 @@ class CellError(ValueError):
     """A workcell file (or name) is wrong; ``str()`` is a one-line message with file:line."""
 
 
+#: The default wrist sensor rating: an ATI Gamma SI-130-10 (a common six-axis sensor of this arm's
+#: size): ±130 N along its x and y axes (its z is rated higher, 400 N; the lower figure is used
+#: for every axis) and ±10 N·m about each axis.
+SENSOR_FORCE_RATING = 130.0
+SENSOR_TORQUE_RATING = 10.0
+
+
 @dataclass(frozen=True)
 class ArmSpec:
     """One arm of the cell: its AL names, its placed robot, its hand and its start posture."""
@@ -46,6 +54,9 @@ class ArmSpec:
     park: str  # posture name of bpark / ypark
     hand_range: tuple[float, float]  # finger opening, m
     finger_speed: float  # m/s
+    #: the wrist sensor's rating: the largest force (N) along, and torque (N·m) about, any of its
+    #: axes; beyond it a run stops (SENSOR_FORCE_RATING, SENSOR_TORQUE_RATING by default)
+    sensor_rating: tuple[float, float] = (SENSOR_FORCE_RATING, SENSOR_TORQUE_RATING)
 
     @property
     def park_frame(self) -> str:

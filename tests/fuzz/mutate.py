@@ -79,7 +79,8 @@ def _text(path: Path) -> str:
 
 
 #: The cell each shipped program runs in (the others use the language's default cell).
-PROGRAM_CELLS = {"tornillo.al": "tornillo", "peg_in_hole.aml": "peg_in_hole"}
+PROGRAM_CELLS = {"tornillo.al": "tornillo", "peg_in_hole.aml": "peg_in_hole", "mesa.al": "tornillo",
+                 "bloque.al": "tornillo", "barrido.al": "tornillo"}
 
 
 def _siblings(path: Path, exclude: str) -> Files:

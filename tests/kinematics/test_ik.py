@@ -47,8 +47,10 @@ def puma_shoulder_r(q: np.ndarray) -> float:
             + GEOM.d4 * math.sin(q[1] + q[2]))
 
 
-#: A magnitude in the near-singular bands, log-uniform in [1e-12, 1e-6], with either sign.
-band = st.builds(lambda u, sign: sign * 10.0**u, st.floats(-12, -6), st.sampled_from([-1.0, 1.0]))
+#: A magnitude in the near-singular bands, log-uniform in [1e-12, 10^-6.01], with either sign:
+#: strictly inside the band of SINGULAR_EPS = 1e-6, since at its edge the value recovered from the
+#: pose falls either side of it by rounding (found: sin θ5 = -1e-6 on the Stanford arm).
+band = st.builds(lambda u, sign: sign * 10.0**u, st.floats(-12, -6.01), st.sampled_from([-1.0, 1.0]))
 
 
 def assert_ik_all_reproduces(arm: Robot, t: np.ndarray, tol: float = 1e-12) -> None:

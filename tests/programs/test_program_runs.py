@@ -27,7 +27,9 @@ GOLDEN = Path(__file__).parent / "golden_runs"
 #: aborts, as it should; so do tornillo.al and peg_in_hole.aml, whose grippers close on
 #: nothing here — tests/runtime/test_bullet.py runs them in their cells on PyBullet).
 #: The cell each program is written for (default: the dialect's).
-CELLS = {"al/tornillo.al": "tornillo", "aml/peg_in_hole.aml": "peg_in_hole"}
+CELLS = {"al/tornillo.al": "tornillo", "aml/peg_in_hole.aml": "peg_in_hole",
+         # tests/benchmarks/robustness.py's crashes: ok here (no physics), exit 3 on PyBullet
+         "al/crash/mesa.al": "tornillo", "al/crash/bloque.al": "tornillo", "al/crash/barrido.al": "tornillo"}
 MUST_SUCCEED = {
     "al/bolt_insertion.al", "al/foo.al", "al/hand_over.al", "al/language_tour.al", "al/palletize.al",
     "al/transfer.al", "al/seed/01_posicion_y_lugar_de_trabajo.al", "al/seed/punto_A.al",

@@ -28,6 +28,8 @@ base = { xyz = [20, 0, @base_z@], rotations = [["z", @base_turn@]] }
 tool = { xyz = [0, 0, @tool_z@] }
 hand_opening = [0, @opening@]
 finger_speed = @finger_speed@
+sensor_force_N = @sensor_force@
+sensor_torque_N_m = @sensor_torque@
 
 [[surface]]
 name = "table"
@@ -98,6 +100,8 @@ VALUES: dict[str, tuple[str, str, bool]] = {
     "tool_z": ("5", "tool.xyz", False),
     "opening": ("2", "hand_opening", True),
     "finger_speed": ("2", "finger_speed", True),
+    "sensor_force": ("130", "sensor_force_N", True),
+    "sensor_torque": ("10", "sensor_torque_N_m", True),
     "surface_height": ("0", "height", False),
     "surface_stiffness": ("20", "stiffness_N_per_mm", True),
     "region": ("40", "region", False),

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
@@ -90,6 +91,7 @@ def _move(chk: Checker, stmt: n.Move, subject: ir.Var | ir.Element | ir.Device |
         )
     if subject is None:
         return None
+    _stop_distance_warning(chk, target, parts, stmt.span)
     return ir.Move(
         subject,
         ir.FrameTarget(target, stmt.target.span),
@@ -393,3 +395,104 @@ def _is_unit_direction(value: ir.Expr) -> bool:
         if value.fn in ("neg_v", "v_wrt", "rot_mul_v"):
             return _is_unit_direction(value.args[0] if value.fn != "rot_mul_v" else value.args[1])
     return False
+
+
+# ---- W303: a guarded MOVE too fast to stop near its contact -----------------------------------
+#: The run-time estimate's terms that the checker can know without the workcell (they must agree
+#: with robolang.runtime.executor.planning, which a test checks): the contact is seen one tick at
+#: the default 240 Hz late, plus the sensor filter's 10 ms; the tool brakes no harder than
+#: STATIC_STOP_DECELERATION, above every shipped robot's tool stop deceleration, so the static
+#: distance is at most the run-time one; the warning is for more than 3 mm.
+STATIC_LATENCY = 1 / 240 + 0.010
+STATIC_STOP_DECELERATION = 20.0
+STOP_WARNING_DISTANCE = 0.003
+
+
+def _stop_distance_warning(chk: Checker, target: ir.Expr, parts: _MoveParts, span: Span) -> None:
+    """W303 when a guarded MOVE's literal distance and DURATION make its stop distance over 3 mm.
+
+    Known statically for a target ``⊗ ± literal vector`` with ``DURATION = t`` or ``≤ t`` (a
+    literal): the tool's mean speed is at least |vector| / t, and from contact to rest it travels
+    at least ``v·latency + v²/(2·a)`` (see :data:`STATIC_STOP_DECELERATION`). Other guarded
+    MOVEs are estimated when they are planned, at run time (the same code).
+    """
+    if not any(_reads_wrench(m.condition) for m in parts.monitors) or parts.duration is None:
+        return
+    if parts.duration.relation == "at_least" or parts.speed_factor is not None:
+        return
+    seconds = _literal(parts.duration.value)
+    offset = _offset(target)
+    if not isinstance(seconds, float) or offset is None or not seconds > 0:
+        return
+    distance = math.sqrt(sum(x * x for x in offset))
+    v = distance / seconds
+    stop = v * STATIC_LATENCY + v * v / (2 * STATIC_STOP_DECELERATION)
+    if stop > STOP_WARNING_DISTANCE:
+        chk.warn(
+            "W303",
+            f"this guarded MOVE goes {distance * 1000:.0f} mm in {seconds:g} s: at {v * 1000:.0f} mm/s its "
+            f"tool would travel at least {stop * 1000:.1f} mm after a contact before it stops "
+            f"(more than {STOP_WARNING_DISTANCE * 1000:g} mm)",
+            parts.duration.span,
+            hint="leave out DURATION for the guarded speed, or give it a longer DURATION",
+        )
+
+
+def _reads_wrench(e: ir.Expr) -> bool:
+    """True if the expression reads the wrist sensor (FORCE(axis), TORQUE(axis))."""
+    if isinstance(e, ir.Apply):
+        return e.fn in ("force", "torque") or any(_reads_wrench(a) for a in e.args)
+    if isinstance(e, ir.Conditional):
+        return any(_reads_wrench(x) for x in (e.condition, e.then, e.else_))
+    return False
+
+
+def _offset(target: ir.Expr) -> tuple[float, float, float] | None:
+    """The literal vector of a target ``⊗ + vector`` or ``⊗ - vector`` (m), else None."""
+    if not (isinstance(target, ir.Apply) and target.fn in ("pose_add_v", "pose_sub_v")
+            and isinstance(target.args[0], ir.CurrentLocation)):
+        return None
+    value = _literal(target.args[1])
+    return value if isinstance(value, tuple) else None
+
+
+_AXES = {"xhat": (1.0, 0.0, 0.0), "yhat": (0.0, 1.0, 0.0), "zhat": (0.0, 0.0, 1.0)}
+_Literal = float | tuple[float, float, float] | None
+
+
+def _literal(e: ir.Expr) -> _Literal:
+    """The value (SI) of an expression of numbers, units, axes, VECTOR, × ÷ + − only; else None."""
+    if isinstance(e, ir.Const):
+        return float(e.value) if isinstance(e.value, int | float) else None
+    if isinstance(e, ir.Global):
+        return _AXES.get(e.name)
+    if not isinstance(e, ir.Apply):
+        return None
+    args = [_literal(a) for a in e.args]
+    if any(a is None for a in args):
+        return None
+    return _fold(e.fn, args)
+
+
+def _fold(fn: str, args: list[_Literal]) -> _Literal:
+    """One operation of :func:`_literal` on known operands (None for any other)."""
+    s = [a for a in args if isinstance(a, float)]
+    v = [a for a in args if isinstance(a, tuple)]
+    try:
+        if fn == "vector" and len(s) == 3:
+            return (s[0], s[1], s[2])
+        if fn in ("mul", "div", "add", "sub") and len(s) == 2:
+            a, b = s
+            return {"mul": a * b, "div": a / b, "add": a + b, "sub": a - b}[fn]
+        if fn == "neg" and len(s) == 1:
+            return -s[0]
+        if fn in ("mul_sv", "mul_vs", "div_vs") and len(s) == 1 and len(v) == 1:
+            k = 1 / s[0] if fn == "div_vs" else s[0]
+            x, y, z = v[0]
+            return (x * k, y * k, z * k)
+        if fn == "neg_v" and len(v) == 1:
+            x, y, z = v[0]
+            return (-x, -y, -z)
+    except ZeroDivisionError:
+        return None
+    return None

@@ -17,6 +17,12 @@ if TYPE_CHECKING:
     from robolang.source import SourceFile, Span
 
 
+#: Events --trace shows marked ``**`` between the statements: a monitor's trip, an arm braked to
+#: rest, and what the physics reports (a part slipping in a hand, a part thrown). Warnings,
+#: the ABORT and errors are shown after the run, as diagnostics and the closing line.
+MARKED = ("monitor", "stop", "slip", "moving")
+
+
 class TerminalView:
     """A run shown on the terminal: PRINT and PROMPT on stdout, the rest on stderr."""
 
@@ -37,12 +43,12 @@ class TerminalView:
             print(file=sys.stderr)
 
     def event(self, event: RunEvent) -> None:
-        """PRINT and PROMPT text; with --trace, statements and monitors with their time and line."""
+        """PRINT and PROMPT text; with --trace, statements, monitors, stops and the physics' events."""
         if event.kind in ("print", "prompt"):
             print(event.text, flush=True)
         elif event.kind == "trace" and self.trace:
             print(f"{event.t_s:9.3f} s  {event.file}:{event.line}  {event.text}", flush=True)
-        elif event.kind == "monitor" and self.trace:
+        elif event.kind in MARKED and self.trace:
             print(f"{event.t_s:9.3f} s  {event.file}:{event.line}  ** {event.text}", flush=True)
 
     def line(self, text: str) -> None:

@@ -16,6 +16,7 @@ from robolang.runtime.errors import RuntimeFailure
 from robolang.runtime.executor.arms import arm_pose, default_arm, wrench_of
 from robolang.runtime.executor.evaluation import evg
 from robolang.runtime.executor.operands import finite, finite_array
+from robolang.runtime.executor.planning import GUARDED_SPEED
 from robolang.runtime.executor.state import Env, ForceControl, Gen, Motion, Wait
 from robolang.spatial import rot_axis
 from robolang.spatial.homogeneous import homogeneous
@@ -24,8 +25,17 @@ from robolang.spatial.types import FloatArray
 if TYPE_CHECKING:
     from robolang.runtime.executor.core import Executor
 
-#: Force control: admittance (m/s per N) and speed cap; angular (rad/s per N·m) and cap.
+#: Force control: admittance (m/s per N) and speed cap; angular (rad/s per N·m) and cap. In free
+#: space (the force along the axis under half its target, or under CONTACT_FORCE for a target
+#: of 0) the arm approaches at FORCE_ADMITTANCE per newton of error, at most at the guarded speed
+#: (planning.GUARDED_SPEED: a solid contact met faster spikes far above the target); in
+#: contact the gain drops so that one tick corrects a tenth of the
+#: error on a contact of the backend's ``contact_stiffness`` (PyBullet's solid contacts:
+#: 8 × 10⁵ N/m; the kinematic backend's stiffest surface): k·A·dt = 0.1. A faster gain makes
+#: the loop ring on solid contacts.
 FORCE_ADMITTANCE = 0.004
+CONTACT_GAIN = 0.1
+CONTACT_FORCE = 0.5  # N
 FORCE_MAX_SPEED = 0.025
 TORQUE_ADMITTANCE = 0.05
 TORQUE_MAX_SPEED = math.radians(20)
@@ -86,8 +96,15 @@ def force_step(ex: Executor, m: Motion) -> FloatArray:
     for i, (kind, axis_fn, target) in enumerate(fc.axes):
         a = axis_fn()
         if kind == "force":
-            rate = (target + float(np.dot(w[:3], a))) * FORCE_ADMITTANCE
-            fc.offsets[i] += ex.dt * max(-FORCE_MAX_SPEED, min(FORCE_MAX_SPEED, rate))
+            along = float(np.dot(w[:3], a))
+            touching = abs(along) >= (0.5 * abs(target) if target else CONTACT_FORCE)
+            if touching:
+                gain = min(FORCE_ADMITTANCE, CONTACT_GAIN / (ex.backend.contact_stiffness * ex.dt))
+                cap = FORCE_MAX_SPEED
+            else:  # in free space: approach no faster than a guarded move meets a surface
+                gain, cap = FORCE_ADMITTANCE, GUARDED_SPEED
+            rate = (target + along) * gain
+            fc.offsets[i] += ex.dt * max(-cap, min(cap, rate))
             # the force axis is not position-controlled: replace the nominal motion along it
             p = p - a * float(np.dot(p - fc.start_pose[:3, 3], a)) + a * fc.offsets[i]
         else:

@@ -10,7 +10,7 @@ import numpy as np
 
 import robolang.runtime.executor as package
 from robolang.backends.protocol import Backend
-from robolang.diagnostics import Diagnostic
+from robolang.diagnostics import Diagnostic, warning
 from robolang.ir import nodes as ir
 from robolang.motion import trajectory as traj_mod
 from robolang.recording.protocol import SAMPLE_RATE, Recorder
@@ -20,7 +20,7 @@ from robolang.runtime.errors import ProgramAborted, RuntimeFailure
 from robolang.runtime.executor import hands, monitors, move, statements  # noqa: F401
 from robolang.runtime.executor.dispatch import block, statement
 from robolang.runtime.executor.evaluation import read_slot
-from robolang.runtime.executor.motion import brake_all, finish, stop
+from robolang.runtime.executor.motion import brake_all, finish, stop_all
 from robolang.runtime.executor.options import RunEvent, RunOptions, RunResult, StepResult
 from robolang.runtime.executor.scheduler import (
     advance,
@@ -66,6 +66,7 @@ class Executor:
         self.t = 0.0
         self.statements = 0
         self.events: list[RunEvent] = []
+        self.warnings: list[Diagnostic] = []  # run-time warnings (W303), one per statement
         self.procs = {p.uid: p for p in program.procedures}
         self.proc_by_name = {p.name.lower(): p for p in program.procedures}
         self.globals: dict[int, Value] = {}
@@ -108,14 +109,14 @@ class Executor:
             signum = getattr(exc, "signum", 2)
             status, message, code = "interrupted", f"interrupted by signal {signum}", 128 + signum
             self.emit(current_span(self), "error", message)
-            brake_all(self)
+            self._decelerate()
         if self.recorder is not None:
             for d in diagnostics:
                 self.recorder.event(RunEvent(round(self.t, 6), d.span.file, d.span.line, "error",
                                              f"{d.code}: {d.message}"))
             self._record()  # the final state
-        return RunResult(status, message, code, self.t, self.statements, self.events, diagnostics,
-                         self._arms_now(), dict(self.backend.object_poses()))
+        return RunResult(status, message, code, self.t, self.statements, self.events,
+                         [*self.warnings, *diagnostics], self._arms_now(), dict(self.backend.object_poses()))
 
     def _arms_now(self) -> dict[str, dict[str, Any]]:
         """Where every arm and its gripper are, for the result."""
@@ -133,7 +134,7 @@ class Executor:
         return arms
 
     def _drive(self, main: Task) -> tuple[str, str, int, list[Diagnostic]]:
-        """Run the tasks until ``main`` ends; an ABORT or a run-time error stops the arms and is returned."""
+        """Run the tasks until ``main`` ends; an ABORT or a run-time error brakes the arms and is returned."""
         limit = sys.getrecursionlimit()
         # the tasks' trampoline keeps nesting and recursion off Python's stack, but one
         # expression is evaluated recursively: follow as deep as the front end did (read from
@@ -156,11 +157,11 @@ class Executor:
                 ) from None
         except ProgramAborted as exc:
             self.emit(exc.span, "abort", exc.message)
-            brake_all(self)
+            self._decelerate()
             return "aborted", exc.message, 3, []
         except RuntimeFailure as exc:
             self.emit(exc.span, "error", f"error[{exc.code}]: {exc.message}")
-            brake_all(self)
+            self._decelerate()
             return "error", exc.message, 3, [exc.diagnostic()]
         finally:
             sys.setrecursionlimit(limit)
@@ -175,6 +176,14 @@ class Executor:
             self.on_event(ev)
         if self.recorder is not None:
             self.recorder.event(ev)
+
+    def warn(self, code: str, message: str, span: Span, hint: str | None = None) -> None:
+        """A run-time warning: a ``warning`` event, and a diagnostic of the result (once per place)."""
+        key = (span.file, span.line, span.column)
+        if any((d.span.file, d.span.line, d.span.column) == key and d.code == code for d in self.warnings):
+            return
+        self.warnings.append(warning(code, message, span, hint))
+        self.emit(span, "warning", f"warning[{code}]: {message}")
 
     def _record(self) -> None:
         """Hand the recorder a sample of every arm and body now (a REPL recording starts with one)."""
@@ -197,8 +206,8 @@ class Executor:
     ) -> StepResult:
         """Run one checked REPL input to its end; never raises for run-time errors.
 
-        A run-time error or ABORT stops the arms where they are and is returned; Ctrl-C
-        (KeyboardInterrupt) decelerates every moving arm to rest within its limits first.
+        A run-time error, ABORT or Ctrl-C (KeyboardInterrupt) brakes every moving arm to rest
+        at its stop deceleration (see :meth:`_decelerate`), and is returned.
         """
         env = self._session_env
         assert env is not None, "open_session() first"
@@ -213,6 +222,7 @@ class Executor:
         self.time_limit = self.t + self.options.max_sim_time
         self.statement_limit = self.statements + self.options.max_statements
         first_event = len(self.events)
+        first_warning = len(self.warnings)
         main = Task(self._session_body(body, env), "main")
         self.tasks.append(main)
         try:
@@ -227,20 +237,23 @@ class Executor:
             for task in self.tasks:
                 task.close()
             self.tasks.clear()
-        return StepResult(status, message, code, tuple(diagnostics), tuple(self.events[first_event:]))
+        return StepResult(status, message, code, (*self.warnings[first_warning:], *diagnostics),
+                          tuple(self.events[first_event:]))
 
     def _session_body(self, body: Sequence[ir.Stmt], env: Env) -> Gen:
         for stmt in body:
             yield from statement(self, stmt, env)
 
     def _decelerate(self) -> None:
-        """Bring every moving arm to rest within its limits (Ctrl-C at the REPL).
+        """Brake every moving arm to rest at its stop deceleration, the world stepping meanwhile.
 
-        A second Ctrl-C stops the arms at once.
+        What an ABORT, a run-time error and Ctrl-C (SIGINT, SIGTERM) do before the run or the
+        REPL input ends: no task runs, the motions brake (on PyBullet the physics goes on until
+        each arm is at rest) and each reports its ``stop`` event. A second Ctrl-C, or an error
+        while braking, stops the arms at once.
         """
         try:
-            for m in list(self.motions):
-                stop(self, m)
+            stop_all(self)
             deadline = self.t + 10.0
             while self.motions and self.t < deadline:  # idle ticks: no task runs meanwhile
                 advance_idle(self)

@@ -21,7 +21,16 @@ from robolang.runtime.executor.evaluation import evg, slot_of
 from robolang.runtime.executor.monitors import arm_monitor, evaluate_guards
 from robolang.runtime.executor.motion import start
 from robolang.runtime.executor.operands import DEG, finite, finite_array, finite_pose
-from robolang.runtime.executor.planning import MovePoint, MoveRequest, checked_duration, plan
+from robolang.runtime.executor.planning import (
+    GUARDED_SPEED,
+    SENSOR_FILTER_TIME,
+    STOP_WARNING_DISTANCE,
+    MovePoint,
+    MoveRequest,
+    checked_duration,
+    plan,
+    stop_distance,
+)
 from robolang.runtime.executor.state import Env, Gen, Motion, MotionDone, Wait
 from robolang.source import NO_SPAN, Span
 from robolang.spatial import rigid_inverse
@@ -47,6 +56,8 @@ def plan_move(ex: Executor, mv: ir.Move, env: Env, span: Span) -> Generator[Wait
     """Plan ``mv`` completely (any problem is a run-time error at the MOVE), then set it going."""
     request, menv = yield from evaluate_move(ex, mv, env, span)
     traj = plan(request, ex.options.max_sim_time)
+    if guarded(mv):
+        _warn_stop_distance(ex, request.robot, traj, span)
     motion = Motion(request.arm, traj, ex.t, span, [], [], limits=request.limits)
     menv.motion = motion
     if mv.forces or mv.stiffness:
@@ -98,9 +109,47 @@ def evaluate_move(
     if mv.duration is not None:
         duration = yield from evg(ex, mv.duration.value, menv)
         duration_span, relation = mv.duration.span, mv.duration.relation
+    cap = GUARDED_SPEED if guarded(mv) and not speed_given(mv) else None
     request = MoveRequest(arm_name, robot, q0, limits, span, k, k_span, config, goal, points, park,
-                          duration, duration_span, relation)
+                          duration, duration_span, relation, cap)
     return request, menv
+
+
+def guarded(mv: ir.Move) -> bool:
+    """A guarded MOVE: an ON FORCE / ON TORQUE monitor of its own (AL) or a guard (AML MONITOR)."""
+    return bool(mv.guards) or any(_reads_wrench(m.condition) for m in mv.monitors)
+
+
+def speed_given(mv: ir.Move) -> bool:
+    """The MOVE says how fast: DURATION, SPEED_FACTOR, a WHERE DURATION, AML's speed profile."""
+    return (mv.duration is not None or mv.speed_factor is not None or mv.profile is not None
+            or any(v.duration is not None for v in mv.via))
+
+
+def _reads_wrench(e: ir.Expr) -> bool:
+    """True if the expression reads the wrist sensor (FORCE(axis), TORQUE(axis))."""
+    if isinstance(e, ir.Apply):
+        return e.fn in ("force", "torque") or any(_reads_wrench(a) for a in e.args)
+    if isinstance(e, ir.Conditional):
+        return any(_reads_wrench(x) for x in (e.condition, e.then, e.else_))
+    if isinstance(e, ir.Aggregate):
+        return any(_reads_wrench(x) for x in e.items)
+    return False
+
+
+def _warn_stop_distance(ex: Executor, robot: Robot, traj: traj_mod.Trajectory, span: Span) -> None:
+    """W303 (once per MOVE) when a guarded motion could not stop within 3 mm of a contact."""
+    speed, distance = stop_distance(robot, traj, ex.dt + SENSOR_FILTER_TIME)
+    if distance <= STOP_WARNING_DISTANCE:
+        return
+    ex.warn(
+        "W303",
+        f"this guarded MOVE reaches {speed * 1000:.0f} mm/s: after a contact its tool would travel "
+        f"{distance * 1000:.1f} mm before it stops (more than {STOP_WARNING_DISTANCE * 1000:g} mm)",
+        span,
+        hint=f"leave out its speed clauses for the guarded speed ({GUARDED_SPEED * 1000:g} mm/s), "
+             + ("or lower SPEED" if ex.program.dialect == "aml" else "or give it a longer DURATION"),
+    )
 
 
 def _subject(

@@ -38,7 +38,8 @@ class RunEvent:
     t_s: float
     file: str
     line: int
-    kind: str  # "print" | "prompt" | "monitor" | "trace" | "abort" | "error"
+    kind: str  # "print" | "prompt" | "monitor" | "trace" | "abort" | "error" | "warning" | "stop"
+    #            | "slip" | "moving" (the last two from the physics)
     text: str
 
 

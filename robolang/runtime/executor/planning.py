@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -18,6 +19,33 @@ from robolang.runtime.executor.state import Value
 from robolang.source import NO_SPAN, Span
 from robolang.spatial.homogeneous import homogeneous
 from robolang.spatial.types import FloatArray
+
+#: A guarded MOVE (an ON FORCE / ON TORQUE monitor, or an AML guard) with no speed or duration
+#: clause moves its tool point no faster than this (m/s). Two limits set it:
+#:
+#: * the force the contact reaches before the arm stops. On PyBullet's solid contacts the arm is
+#:   stiff and the contact too (~8 × 10⁵ N/m over the fingertips' points): measured on the
+#:   tornillo cell's table, the peak while braking is 35 N at 6 mm/s, 87 N at 13 mm/s and beyond
+#:   the wrist sensor's 130 N rating (E719) at 19 mm/s. At 5 mm/s it is about 30 N.
+#: * the distance from contact to rest, at most 1 mm. The tool travels
+#:     v·(t_tick + t_filter)   the contact is seen one control tick (1/240 s = 4.2 ms) late, and
+#:                             the wrist sensor's 10 ms low-pass filter lags a ramp by 10 ms:
+#:                             0.005 m/s × 14.2 ms = 0.07 mm;
+#:     v²/(2·a_stop)           braking at the slowest shipped stop deceleration, the RS-1's axes'
+#:                             50 in/s² = 1.27 m/s²: 0.005² / 2.54 = 0.01 mm;
+#:     ≈ v·t_jerk/2            the 10 ms in which the stop deceleration builds up: 0.03 mm,
+#:   0.11 mm in all.
+#:
+#: The seed's own force test (1 in in 6 s) meets the table at about 6 mm/s.
+GUARDED_SPEED = 0.005
+#: The wrist sensor's low-pass filter time constant (s), as the PyBullet backend's: a force is
+#: seen about this late (the kinematic backend has no filter; the estimate stays conservative).
+SENSOR_FILTER_TIME = 0.010
+#: A guarded MOVE whose tool would travel more than this (m) from contact to rest gets W303.
+STOP_WARNING_DISTANCE = 0.003
+#: A motion's tool speed is sampled this often (s), at most MAX_SPEED_SAMPLES times, for its peak.
+SPEED_SAMPLE_TIME = 0.002
+MAX_SPEED_SAMPLES = 20_000
 
 
 class _TooLong(Exception):
@@ -57,7 +85,7 @@ class MoveRequest:
     duration: Value = None  # DURATION as evaluated, checked when it is planned
     duration_span: Span | None = None  # None: no DURATION
     relation: str = "exactly"  # "exactly" | "at_least" | "at_most"
-
+    max_tool_speed: float | None = None  # a guarded MOVE's cap on its tool point's speed (m/s)
 
 
 def plan(request: MoveRequest, max_sim_time: float) -> Trajectory:
@@ -81,8 +109,66 @@ def plan(request: MoveRequest, max_sim_time: float) -> Trajectory:
     elif abs(k - 1.0) > 1e-12:
         duration = -k  # marks "k × the fastest" for _plan_pieces
     traj = _trajectory(request, pieces, duration, relation, max_sim_time)
+    if request.max_tool_speed is not None:
+        traj = _capped(request, pieces, traj, request.max_tool_speed, max_sim_time)
     within_time(max_sim_time, traj.duration, request.span, "the MOVE")
     return traj
+
+
+def _capped(request: MoveRequest, pieces: list[_Piece], traj: Trajectory, cap: float,
+            max_sim_time: float) -> Trajectory:
+    """``traj`` slowed down (stretched in time) until its tool point's peak speed is ``cap``.
+
+    The fastest profile peaks at about twice its mean speed, a stretched one moves nearly
+    evenly, so the duration is found by rounds of ``T ← T · peak / cap`` (the peak falls about
+    as 1/T), keeping the quickest plan within 1 % of the cap; a motion already slower is kept.
+    """
+    best: Trajectory | None = None
+    for rounds in range(8):
+        peak, _ = peak_tool_speed(request.robot, traj)
+        if peak <= cap * 1.01:
+            if rounds == 0:
+                return traj  # slow enough as it is
+            if best is None or traj.duration < best.duration:
+                best = traj
+            if peak >= cap * 0.98:
+                break
+        longer = traj.duration * peak / cap
+        within_time(max_sim_time, longer, request.span, "the MOVE")
+        traj = _trajectory(request, pieces, longer, "exactly", max_sim_time)
+    return best if best is not None else traj
+
+
+def peak_tool_speed(robot: Robot, traj: Trajectory) -> tuple[float, float]:
+    """The tool point's largest speed (m/s) along ``traj``, and when (s from its start)."""
+    if traj.duration <= 0:
+        return 0.0, 0.0
+    n = min(MAX_SPEED_SAMPLES, max(2, math.ceil(traj.duration / SPEED_SAMPLE_TIME) + 1))
+    times = np.linspace(0.0, traj.duration, n)
+    q = np.array([traj.sample(float(t))[0] for t in times])
+    points = robot.fk(q)[:, :3, 3]
+    speeds = np.linalg.norm(np.diff(points, axis=0), axis=1) / np.diff(times)
+    i = int(np.argmax(speeds))
+    return float(speeds[i]), float((times[i] + times[i + 1]) / 2)
+
+
+def stop_distance(robot: Robot, traj: Trajectory, latency: float) -> tuple[float, float]:
+    """A guarded motion's contact speed and stop distance (m/s, m), at its peak tool speed.
+
+    The distance is what the tool point travels from contact to rest: ``latency`` (the tick
+    and the sensor filter) at the contact speed, then the brake at the arm's stop limits from
+    the motion's state at that moment.
+    """
+    speed, t = peak_tool_speed(robot, traj)
+    if speed <= 0:
+        return 0.0, 0.0
+    q, qd, qdd = traj.sample(t)
+    try:
+        braked = traj_mod.brake(q, qd, qdd, traj_mod.stop_limits_of(robot))
+    except TrajectoryError:
+        return speed, math.inf
+    ends = robot.fk(np.stack([q, braked.end]))[:, :3, 3]
+    return speed, speed * latency + float(np.linalg.norm(ends[1] - ends[0]))
 
 
 def _solve_points(request: MoveRequest, pieces: list[_Piece]) -> None:

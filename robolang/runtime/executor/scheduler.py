@@ -118,17 +118,63 @@ def advance(ex: Executor) -> None:
         ex.progress_mark = ex.ticks // ex.ticks_per_s
         ex.options.progress(ex.t, current_span(ex))
     if not ex.backend.exact:
-        hits = ex.backend.collisions()
-        if hits:
-            link, other = hits[0]
-            raise RuntimeFailure(
-                "E716", f"unexpected collision: {link} touches {other}", span,
-                hint="move around it: add a via point or an approach from above")
+        watch_physics(ex, span)
     # monitors first: one that trips on a motion's last tick still stops it there
     check_guards(ex)
     check_monitors(ex)
     _end_what_ended(ex)
     check_sim_time(ex, span)
+
+
+def watch_physics(ex: Executor, span: Span) -> None:
+    """The physics' events reach the report; an impossible state or a crash ends the run.
+
+    An arm link other than the hand touching the cell is always a collision. The hand and its
+    fingers may touch the cell only during a move that expects it: one with a monitor (ON …
+    conditions, an AML guard, an enabled monitor of the program), force control or CENTER, or
+    braking after a stop. During any other move a hand that moves into something (faster than
+    CRASH_SPEED) or presses on it harder than CRASH_FORCE has crashed; one that leaves a
+    contact (lifting off a part it has just let go of) has not.
+    """
+    events = ex.backend.events()  # a crash is the cause of what the physics then reports
+    for c in ex.backend.arm_contacts():
+        arm = c.link.split(".", 1)[0]
+        crashing = c.approach > CRASH_SPEED or c.force > CRASH_FORCE
+        if c.hand and not (crashing and _moving_unguarded(ex, arm)):
+            continue
+        what = "collision" if not c.hand else "crash"
+        raise RuntimeFailure(
+            "E716", f"{what}: {c.link} hits {c.other} at {c.speed * 1000:.0f} mm/s with {c.force:.1f} N, "
+            f"at t = {ex.t:.3f} s" + ("" if not c.hand else ", during a move with no force monitor"),
+            span, hint="move around it (a via point, an approach from above)" if not c.hand else
+            "a move that should touch needs an ON FORCE monitor or force control (WITH FORCE)")
+    for e in events:
+        if e.code is not None:
+            raise RuntimeFailure(e.code, f"{e.text}, at t = {ex.t:.3f} s", span,
+                                 hint=PHYSICS_HINTS.get(e.kind))
+        ex.emit(span, e.kind, e.text)
+
+
+#: A hand touching the cell during an unguarded move crashes when it moves into the contact
+#: faster than this (m/s) or presses harder than this (N).
+CRASH_SPEED = 0.002
+CRASH_FORCE = 10.0
+
+#: What to do about each kind of physics error.
+PHYSICS_HINTS = {
+    "penetration": "the bodies were pushed together harder than solids allow: a slower or guarded move",
+    "overload": "guard the move with ON FORCE … DO STOP, or move more slowly into the contact",
+}
+
+
+def _moving_unguarded(ex: Executor, arm: str) -> bool:
+    state = ex.arms.get(arm)
+    m = state.motion if state is not None else None
+    if m is None or m.done:
+        return False
+    if m.monitors or m.guards or m.force is not None or m.centering is not None or m.stopped:
+        return False
+    return not any(mon.enabled for mon in ex.monitors)
 
 
 def _steps(ex: Executor, timers: list[float]) -> int:

@@ -187,6 +187,24 @@ class Centering:
 
 
 @dataclass(slots=True)
+class Braking:
+    """A motion braking to rest at the stop deceleration: what its stop event reports.
+
+    ``start`` is the tool point (station, m) where the brake was commanded; ``peak_force`` the
+    largest wrist force magnitude (N) read since; ``last_q`` the joints measured before the last
+    tick (a dynamic backend's arm is at rest when they stop changing); ``settle_until`` the
+    latest time to wait for that after the brake's trajectory ends.
+    """
+
+    start: FloatArray
+    started: float
+    peak_force: float = 0.0
+    last_q: FloatArray | None = None
+    last_tick: int = -1
+    settle_until: float = 0.0
+
+
+@dataclass(slots=True)
 class Motion:
     """An arm's motion: its trajectory from ``t0`` and what watches or steers it."""
 
@@ -201,6 +219,7 @@ class Motion:
     stopped: bool = False
     done: bool = False
     limits: Limits | None = None
+    braking: Braking | None = None
 
     @property
     def end(self) -> float:
