@@ -62,10 +62,10 @@ SOLID_STIFFNESS = 2.0e5
 SOLID_DAMPING = 100.0
 #: One body this far inside another (m) is a physically impossible state: a run-time error.
 PENETRATION_LIMIT = 0.002
-#: A finger's pad may be pressed this far into what it squeezes (m): the fingers are rigid in
-#: the simulation, but Bullet's iterative solver lets a light part squeezed between two driven
-#: fingers sink in by up to ~2 mm (measured on the seed's bolt at 20 N per finger), which is
-#: what the rubber pads of a real gripper deform by.
+#: A finger's pad may be pressed this far into what it squeezes (m): Bullet's iterative solver
+#: lets a light part squeezed between two driven fingers sink in (measured on the seed's bolt at
+#: 20 N per finger: 0.3 mm at GRIP_ITERATIONS, 2-6 mm at 50 iterations), about what the rubber
+#: pads of a real gripper deform by.
 PAD_PENETRATION_LIMIT = 0.004
 #: A part nothing holds, moving faster than this (m/s), is an event of the report (thrown or dropped).
 FAST_PART_SPEED = 0.25
