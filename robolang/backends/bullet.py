@@ -1,7 +1,7 @@
 """The PyBullet backend: the cell's arms, hands, bodies and contacts in a physics simulation.
 
 Settings follow the measured notes (docs/pages/simulation.md): 240 Hz steps, 50 to 300 solver
-iterations as the hands need them (:data:`SOLVER_ITERATIONS`), no sub-steps.
+iterations as the hands need them (:data:`robolang.backends.bullet_arm.SOLVER_ITERATIONS`), no sub-steps.
 
 * **Solid contacts.** Every contact (table, bodies, arm links, fingers) is stiff unless the cell
   asks for a softer one: :data:`SOLID_STIFFNESS` per contact point, which keeps a 30 N load
@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from robolang.backends.bullet_arm import BulletArm, matrix_of, pose_of
+from robolang.backends.bullet_arm import FREE_ITERATIONS, SOLVER_ITERATIONS, BulletArm, matrix_of, pose_of
 from robolang.backends.bullet_model import (
     block_with_hole_mesh,
     convex_parts,
@@ -46,15 +46,6 @@ with quiet_stdout():  # pybullet's import leaves a C-level banner that would rea
 #: The physics rate (Hz) and step; a control tick is a whole number of steps.
 PHYSICS_HZ = 240
 TIME_STEP = 1.0 / PHYSICS_HZ
-#: Solver iterations per step (the most any arm asks for, robolang.backends.bullet_arm's
-#: BulletArm.iterations): FREE_ITERATIONS while no finger touches anything, SOLVER_ITERATIONS
-#: while one does, GRIP_ITERATIONS while fingers squeeze a part the hold has not taken yet.
-#: Measured: at 50 the squeeze of the seed's 30 g bolt between the fingers does not converge — it
-#: sinks 2-6 mm and ends tilted and off-centre in the hand; at 100 it sinks 0.5 mm and ends
-#: 0.45 mm off-centre; at 300 it sinks 0.3 mm and ends 0.1 mm off-centre, turned 0.03°.
-SOLVER_ITERATIONS = 100
-FREE_ITERATIONS = 50
-GRIP_ITERATIONS = 300
 #: Contact stiffness (N/m per contact point) and damping (N·s/m) of solid contacts. Bullet puts
 #: two bodies' stiffnesses in series, so a single point of contact between two solids yields
 #: 1 × 10⁵ N/m: 0.3 mm under 30 N; a face on a face (four points) 0.08 mm.
@@ -72,9 +63,6 @@ FAST_PART_SPEED = 0.25
 #: The collision margin of convex pieces and meshes (m): Bullet's default (~1 mm) would hold a
 #: part visibly above what it rests on (measured: 0.95 mm; with 0.1 mm, 0.05 mm like a box).
 MESH_MARGIN = 1e-4
-
-_pose = pose_of
-_matrix = matrix_of
 
 
 @dataclass(frozen=True)
@@ -191,7 +179,7 @@ class BulletBackend:
             assert body.hole is not None
             self._add_drilled_block(body)
             return
-        pos, orn = _pose(body.pose)
+        pos, orn = pose_of(body.pose)
         uid = p.createMultiBody(body.mass, col, vis, pos, orn, physicsClientId=c)
         self._contact(uid, body)
         self.names[uid] = body.name
@@ -227,7 +215,7 @@ class BulletBackend:
                 col = p.createCollisionShape(p.GEOM_MESH, fileName=str(obj), physicsClientId=c)
         at = body.pose.copy()
         at[:3, 3] = body.pose[:3, :3] @ com + body.pose[:3, 3]
-        pos, orn = _pose(at)
+        pos, orn = pose_of(at)
         uid = p.createMultiBody(body.mass, col, vis, pos, orn, physicsClientId=c)
         if body.inertia is not None:
             # the inertia about the centre of mass, from the exact mesh (the products of inertia
@@ -258,7 +246,7 @@ class BulletBackend:
         """A static block with a hole: its look, and the exact convex pieces it collides as."""
         assert body.hole is not None
         c = self.client
-        pos, orn = _pose(body.pose)
+        pos, orn = pose_of(body.pose)
         verts, tris = block_with_hole_mesh(body.size, body.hole)
         vis = p.createVisualShape(p.GEOM_MESH, vertices=verts, indices=tris, rgbaColor=body.color,
                                   physicsClientId=c)
@@ -444,7 +432,7 @@ class BulletBackend:
         """Poses of the cell's movable bodies (a GDP body's: of its solid's frame, not its COM)."""
         out = {}
         for name, uid in self.dynamic.items():
-            m = _matrix(*p.getBasePositionAndOrientation(uid, physicsClientId=self.client))
+            m = matrix_of(*p.getBasePositionAndOrientation(uid, physicsClientId=self.client))
             com = self._com.get(name)
             if com is not None:
                 m[:3, 3] -= m[:3, :3] @ com

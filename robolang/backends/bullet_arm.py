@@ -69,6 +69,16 @@ SENSOR_TIME_CONSTANT = 0.01
 ARM_FORCE = 2000.0
 POSITION_GAIN = 0.3
 VELOCITY_GAIN = 1.0
+#: Solver iterations per step (the backend runs the most any arm asks for, see
+#: :meth:`BulletArm.iterations`): FREE_ITERATIONS while no finger touches anything,
+#: SOLVER_ITERATIONS while one does or the hold has a part, GRIP_ITERATIONS while fingers squeeze
+#: a part the hold has not taken yet. Measured: at 50 the squeeze of the seed's 30 g bolt between
+#: the fingers does not converge — it sinks 2-6 mm and ends tilted and off-centre in the hand; at
+#: 100 it sinks 0.5 mm and ends 0.45 mm off-centre; at 300 it sinks 0.3 mm and ends 0.1 mm
+#: off-centre, turned 0.03°.
+SOLVER_ITERATIONS = 100
+FREE_ITERATIONS = 50
+GRIP_ITERATIONS = 300
 
 
 def pose_of(t: FloatArray) -> tuple[list[float], list[float]]:
@@ -92,7 +102,6 @@ class Grasp:
     body: int
     constraint: int | None
     friction: float  # μ between finger and part
-    slips: int = 0
     weld: FloatArray | None = None  # palm (COM frame) ← part, where the hold took it
     cap: float = 0.0  # the constraint's force limit now (N)
     over: int = 0  # steps in a row the load has been over the hold
@@ -189,11 +198,6 @@ class BulletArm:
         states = p.getJointStates(self.uid, self.joints, physicsClientId=self.sim.client)
         return np.array([s[0] for s in states])
 
-    def velocities(self) -> FloatArray:
-        """Measured joint speeds."""
-        states = p.getJointStates(self.uid, self.joints, physicsClientId=self.sim.client)
-        return np.array([s[1] for s in states])
-
     def command(self, q: FloatArray) -> None:
         """A new joint set-point."""
         self.target = q
@@ -229,7 +233,7 @@ class BulletArm:
         alpha = dt / (SENSOR_TIME_CONSTANT + dt)
         now_wrench = self._contact_wrench()
         now_wrench[3:] += self.applied_torque
-        self.applied_torque = np.zeros(3)
+        self.applied_torque.fill(0.0)
         self._filtered += alpha * (now_wrench - self._filtered)
         now = self.opening()
         self._history.append(now)
@@ -259,16 +263,14 @@ class BulletArm:
         return self._points
 
     def iterations(self) -> int:
-        """How many solver iterations this arm's hand needs on the next step (see bullet.py)."""
-        from robolang.backends import bullet
-
+        """How many solver iterations this arm's hand needs on the next step (see SOLVER_ITERATIONS)."""
         g = self.grasp
         if g is not None and g.constraint is not None:
-            return bullet.SOLVER_ITERATIONS  # held: the hold's constraint, no finger contacts
+            return SOLVER_ITERATIONS  # held: the hold's constraint, no finger contacts
         left, right = self.finger_contacts()
         if set(left) & set(right):
-            return bullet.GRIP_ITERATIONS  # squeezing something
-        return bullet.SOLVER_ITERATIONS if left or right else bullet.FREE_ITERATIONS
+            return GRIP_ITERATIONS  # squeezing something
+        return SOLVER_ITERATIONS if left or right else FREE_ITERATIONS
 
     def _pinched(self) -> list[int]:
         """Movable bodies both fingers press on harder than GRASP_FORCE."""
@@ -285,21 +287,21 @@ class BulletArm:
             self._weld()
             return
 
-    def hold_limits(self) -> tuple[float, float]:
-        """The most force (N) the fingers' friction can hold the part with now, and their normal force."""
+    def hold_force(self) -> float:
+        """The most force (N) the fingers' friction can hold the part with now."""
         assert self.grasp is not None
         if self.grasp.constraint is not None:
             normal = sum(self.grasp.pinch)  # welded: the fingers press as they did when it took
         else:
             left, right = self.finger_contacts()
             normal = left.get(self.grasp.body, 0.0) + right.get(self.grasp.body, 0.0)
-        return self.grasp.friction * normal, normal
+        return self.grasp.friction * normal
 
     def _weld(self) -> None:
         """Fix the part to the palm where it is now (constraint frames are relative to the COMs)."""
         assert self.grasp is not None
         c = self.sim.client
-        rel = self._relative()
+        rel = self._relative(self.grasp.body)
         self.grasp.weld = rel
         pos, orn = pose_of(rel)
         cid = p.createConstraint(self.uid, self.sensor, self.grasp.body, -1, p.JOINT_FIXED, [0, 0, 0],
@@ -326,10 +328,10 @@ class BulletArm:
         g = self.grasp
         assert g is not None
         c = self.sim.client
-        force, _ = self.hold_limits()
+        force = self.hold_force()
         torque = force * GRASP_LEVER
         if g.constraint is None:
-            if self._settled_in_hand() and force > 2 * GRASP_FORCE * g.friction:
+            if self._at_rest_in_hand(g.body) and force > 2 * GRASP_FORCE * g.friction:
                 self._weld()
             elif force <= 0 and g.body not in self._pinched():
                 self.sim.event("slip", f"{self.sim.names[g.body]} fell out of {self.spec.hand}")
@@ -353,7 +355,6 @@ class BulletArm:
             p.removeConstraint(g.constraint, physicsClientId=c)
             self._fingers_collide(g.body, True)
             g.constraint = None
-            g.slips += 1
             what = (f"a force of {need_f:.1f} N (friction holds {force:.1f} N)" if need_f >= 0.98 * force
                     else f"a torque of {need_t:.3f} N·m (friction holds {torque:.3f} N·m)")
             self.sim.event("slip", f"{self.sim.names[g.body]} slipped in {self.spec.hand}: the hold needed "
@@ -362,23 +363,20 @@ class BulletArm:
     def _drift(self) -> tuple[float, float]:
         """How far (m) and by how much (rad) the part has moved in the hand since it was gripped."""
         assert self.grasp is not None and self.grasp.weld is not None
-        now = self._relative()
+        now = self._relative(self.grasp.body)
         d = np.linalg.inv(self.grasp.weld) @ now
         cos = (float(np.trace(d[:3, :3])) - 1.0) / 2.0
         return float(np.linalg.norm(d[:3, 3])), math.acos(max(-1.0, min(1.0, cos)))
 
-    def _relative(self) -> FloatArray:
+    def _relative(self, body: int) -> FloatArray:
+        """The pose of ``body`` in the palm's centre-of-mass frame, now."""
         c = self.sim.client
         palm = p.getLinkState(self.uid, self.sensor, computeForwardKinematics=1, physicsClientId=c)
-        body = matrix_of(*p.getBasePositionAndOrientation(self.grasp.body if self.grasp else -1,
-                                                          physicsClientId=c))
-        return np.asarray(np.linalg.inv(matrix_of(palm[0], palm[1])) @ body)
-
-    def _settled_in_hand(self) -> bool:
-        assert self.grasp is not None
-        return self._at_rest_in_hand(self.grasp.body)
+        part = matrix_of(*p.getBasePositionAndOrientation(body, physicsClientId=c))
+        return np.asarray(np.linalg.inv(matrix_of(palm[0], palm[1])) @ part)
 
     def _at_rest_in_hand(self, body: int) -> bool:
+        """The part moves (REGRIP_SPEED, REGRIP_TURN) no more than the palm does."""
         c = self.sim.client
         palm = p.getLinkState(self.uid, self.sensor, computeLinkVelocity=1, physicsClientId=c)
         lin, ang = p.getBaseVelocity(body, physicsClientId=c)
