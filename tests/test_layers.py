@@ -49,9 +49,14 @@ ALLOWED: dict[str, set[str]] = {
     # task synthesis writes AL from a world model, planning with a backend's collision probe
     "task": LEAVES | SYNTAX | GEOMETRY | {"al", "ir", "workcell", "backends"},
     "app": LEAVES | GEOMETRY | FRONT_ENDS | WORLD | {"runtime", "task"},
+    # robolang sweep: many runs of the application layer over cell and program variations
+    "sweep": LEAVES | FRONT_ENDS | WORLD | GEOMETRY | {"runtime", "app"},
+    # robolang lsp: the checkers and the session's incremental checking over the protocol
+    "lsp": LEAVES | SYNTAX | FRONT_ENDS | WORLD | GEOMETRY | {"runtime", "app", "session"},
     "session": LEAVES | SYNTAX | GEOMETRY | FRONT_ENDS | WORLD | {"runtime", "app"},
     "repl": LEAVES | FRONT_ENDS | WORLD | GEOMETRY | {"runtime", "session", "app"},
-    "cli": LEAVES | SYNTAX | GEOMETRY | FRONT_ENDS | WORLD | {"runtime", "task", "app", "session", "repl"},
+    "cli": LEAVES | SYNTAX | GEOMETRY | FRONT_ENDS | WORLD | {"runtime", "task", "app", "session", "repl",
+                                                                "sweep", "lsp"},
     "__init__": {"app", "kinematics", "runtime"},
     "__main__": {"cli"},
 }

@@ -31,6 +31,8 @@ COMMANDS = {
     "model": "robolang.cli.commands.model",
     "synth": "robolang.cli.commands.synth",
     "replay": "robolang.cli.commands.replay",
+    "sweep": "robolang.cli.commands.sweep",
+    "lsp": "robolang.cli.commands.lsp",
     "robots": "robolang.cli.commands.kinematics",
     "fk": "robolang.cli.commands.kinematics",
     "ik": "robolang.cli.commands.kinematics",

@@ -31,7 +31,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"robolang {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
-    for declare in (_check, _run, _repl, _model, _synth, _replay, _robots, _fk, _ik, _urdf):
+    for declare in (_check, _run, _repl, _model, _synth, _replay, _sweep, _lsp, _robots, _fk, _ik,
+                    _urdf):
         declare(sub)
     return parser
 
@@ -150,6 +151,43 @@ def _replay(sub: Any) -> None:
     p.add_argument("--save", metavar="RUN.rrd", help="write a rerun recording of the replay")
     p.add_argument("--trajectory", metavar="OUT.csv", help="write the replay's own joint log")
     p.add_argument("--report", metavar="OUT.json", help="write the report")
+
+
+def _sweep(sub: Any) -> None:
+    p = _command(sub, "sweep", "run a program many times over cell and program variations (Dask)")
+    p.add_argument("file", metavar="FILE", nargs="?",
+                   help=".al, .aml or .task program, or a sweep file (.toml) that says the whole study")
+    p.add_argument("--cell", help=CELL_HELP)
+    p.add_argument("--backend", choices=("kinematic", "bullet"), default="bullet",
+                   help="the backend of every run (default bullet)")
+    p.add_argument("--vary", action="append", metavar="NAME=SPEC",
+                   help="a cell path (bloque.at.x, tornillo.mass) or a program constant and its values: "
+                        "FROM:TO:STEP, a list A,B,C, or normal(MEAN, SD) / uniform(LO, HI) with --samples "
+                        "(user units: -3mm:3mm:1mm)")
+    p.add_argument("--set", action="append", metavar="NAME=VALUE",
+                   help="a program constant fixed for every run (a top-level variable the program assigns)")
+    p.add_argument("--samples", type=int, metavar="N", help="Monte Carlo: N random runs instead of the grid")
+    p.add_argument("--seed", type=int, default=0, help="the random seed of --samples (default 0)")
+    p.add_argument("--programs", metavar="GLOB", help="run every program matching GLOB (e.g. students/*.al)")
+    p.add_argument("--measure", action="append", metavar="FIELD",
+                   help="a report figure to tabulate (e.g. objects.tornillo.position_mm.z, peak_force_N, "
+                        "sim_time_s, printed)")
+    p.add_argument("--workers", type=int, metavar="K", help="local worker processes (default: one per core)")
+    p.add_argument("--scheduler", metavar="ADDRESS",
+                   help="send the runs to this Dask scheduler (tcp://host:8786) instead of a local cluster")
+    p.add_argument("--out", metavar="DIR", help="write results.parquet, results.csv and the pictures here")
+    _switch(p, "--resume", "continue the sweep in --out without redoing its finished runs")
+    _switch(p, "--quiet", "no progress bar")
+    _switch(p, "--json", "print the summary as JSON")
+    _dialect(p)
+    p.add_argument("--max-sim-time", type=positive_float, default=3600.0, metavar="S",
+                   help="stop each run after S seconds of simulated time (default 3600)")
+
+
+def _lsp(sub: Any) -> None:
+    p = _command(sub, "lsp", "the language server for editors (LSP over stdio)")
+    p.add_argument("--tcp", type=int, metavar="PORT", help="listen on this TCP port of localhost instead")
+    p.add_argument("--cell", help="the cell whose frames files are checked against, unless a file names one")
 
 
 def _robots(sub: Any) -> None:

@@ -1,0 +1,1 @@
+"""The language server: AL, AML, task and GDP diagnostics, hover, navigation and completion over LSP."""
