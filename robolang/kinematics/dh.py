@@ -145,3 +145,39 @@ def fk_batch(
         return np.stack(frames, axis=1)
     out = _columns_to_matrices(cols, count)
     return out if tool is None else out @ tool
+
+
+def fk_one(
+    rows: tuple[DHRow, ...],
+    q: FloatArray,
+    base: FloatArray | None = None,
+    tool: FloatArray | None = None,
+) -> FloatArray:
+    """FK of one configuration: ``base · ⁰T_n · tool`` as a new (4, 4) array.
+
+    The same column update as :func:`fk_batch`, written out on Python floats: for one pose
+    numpy's per-call overhead on (3,)-sized arrays costs more than the arithmetic, and the
+    executor asks for one pose at a time on every tick that moves (tests/benchmarks/bench_fk.py
+    measures it against ``fk_batch`` of one row and against Pinocchio).
+    """
+    if base is None:
+        (nx, sx, ax, px), (ny, sy, ay, py), (nz, sz, az, pz) = (1.0, 0.0, 0.0, 0.0), (0.0, 1.0, 0.0, 0.0), \
+            (0.0, 0.0, 1.0, 0.0)
+    else:
+        (nx, sx, ax, px), (ny, sy, ay, py), (nz, sz, az, pz) = base[:3].tolist()
+    for row, value in zip(rows, q.tolist(), strict=True):
+        if row.joint_type is JointType.REVOLUTE:
+            theta, d = value + row.offset, row.d
+        else:
+            theta, d = row.theta, value + row.offset
+        ct, st = math.cos(theta), math.sin(theta)
+        ca, sa = math.cos(row.alpha), math.sin(row.alpha)
+        r = row.a
+        px, py, pz = px + ax * d, py + ay * d, pz + az * d
+        nx, ny, nz, ux, uy, uz = (nx * ct + sx * st, ny * ct + sy * st, nz * ct + sz * st,
+                                  sx * ct - nx * st, sy * ct - ny * st, sz * ct - nz * st)
+        sx, sy, sz, ax, ay, az = (ux * ca + ax * sa, uy * ca + ay * sa, uz * ca + az * sa,
+                                  ax * ca - ux * sa, ay * ca - uy * sa, az * ca - uz * sa)
+        px, py, pz = px + nx * r, py + ny * r, pz + nz * r
+    out = np.array([[nx, sx, ax, px], [ny, sy, ay, py], [nz, sz, az, pz], [0.0, 0.0, 0.0, 1.0]])
+    return out if tool is None else out @ tool

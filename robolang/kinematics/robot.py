@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from robolang import units
-from robolang.kinematics.dh import DHRow, JointType, fk_batch
+from robolang.kinematics.dh import DHRow, JointType, fk_batch, fk_one
 from robolang.kinematics.ik.types import ArmConfig, IKResult
 from robolang.resources import models_dir
 from robolang.spatial.homogeneous import homogeneous
@@ -214,19 +214,16 @@ class Robot:
     def fk(self, q: FloatArray | Iterable[float]) -> FloatArray:
         """Tool frame in the world, ``base · ⁰T_n · tool``.
 
-        ``q`` of shape (n,) gives a (4, 4) array (computed by Pinocchio on the generated
-        URDF); shape (N, n) gives (N, 4, 4) (vectorised numpy DH product). The two paths
-        agree to 1e-12 (a test).
+        ``q`` of shape (n,) gives a (4, 4) array (the DH product on Python floats); shape
+        (N, n) gives (N, 4, 4) (vectorised numpy DH product). Both agree with Pinocchio on the
+        generated URDF to 1e-12 (a test); Pinocchio itself is imported only by the numeric IK,
+        so that a run on an arm with a closed form does not pay for its import.
         """
         qa = np.asarray(q, dtype=np.float64)
         self._check_q(qa)
         if qa.ndim == 2:
             return fk_batch(self.rows, qa, self.base_or_none(), self.tool_or_none())
-        from robolang.kinematics import pin_model  # heavy import, only when first needed
-
-        t = pin_model.tool_pose(self, qa)
-        base = self.base_or_none()
-        return t if base is None else np.asarray(base @ t, dtype=np.float64)
+        return fk_one(self.rows, qa, self.base_or_none(), self.tool_or_none())
 
     def fk_all(self, q: FloatArray | Iterable[float]) -> FloatArray:
         """Every intermediate frame: ``base · ⁰T_i`` for i = 0 … n, then the tool frame.

@@ -6,6 +6,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 import robolang
+from robolang.kinematics import pin_model
 from robolang.kinematics.dh import JointType, fk_product, link_transform
 from robolang.kinematics.robot import RobotModelError, available_robots, load_robot_file
 from tests.helpers import assert_pose_close, joint_vectors
@@ -88,8 +89,10 @@ def test_single_batch_and_product_agree(name: str, data: st.DataObject) -> None:
     q = data.draw(joint_vectors(arm))
     reference = fk_product(arm.rows, q)
     reference = arm.base @ reference @ arm.tool
-    assert_pose_close(arm.fk(q), reference, 1e-12)  # Pinocchio path
+    assert_pose_close(arm.fk(q), reference, 1e-12)  # one pose: Python floats
     assert_pose_close(arm.fk(q[None, :])[0], reference, 1e-12)  # numpy batch path
+    # Pinocchio on the generated URDF (the numeric IK's model) gives the same tool pose
+    assert_pose_close(arm.base @ pin_model.tool_pose(arm, q), reference, 1e-12)
 
 
 @pytest.mark.parametrize("name", ROBOTS)
