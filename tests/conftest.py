@@ -18,6 +18,21 @@ settings.load_profile("ci" if os.environ.get("CI") else os.environ.get("HYPOTHES
 REPO = Path(__file__).resolve().parent.parent
 
 
+def pytest_configure(config: pytest.Config) -> None:
+    """Byte-compile robolang once, before any test starts a ``robolang`` process.
+
+    With ``PYTHONDONTWRITEBYTECODE`` set (some shells and CI runners set it) no process
+    writes ``__pycache__``, so on a fresh clone every CLI test's subprocess compiled all of
+    robolang's modules again: seconds per process. ``compileall`` writes the caches whatever
+    that variable says; later processes only read them. (Under xdist only the controller.)
+    """
+    if hasattr(config, "workerinput"):
+        return
+    import compileall
+
+    compileall.compile_dir(str(REPO / "robolang"), quiet=2, workers=1)
+
+
 @pytest.fixture
 def repo() -> Path:
     return REPO

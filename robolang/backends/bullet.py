@@ -19,6 +19,7 @@ iterations as the hands need them (:data:`robolang.backends.bullet_arm.SOLVER_IT
 
 from __future__ import annotations
 
+import math
 import tempfile
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -331,7 +332,7 @@ class BulletBackend:
             if uid in held:
                 self._moving.discard(uid)
                 continue
-            speed = float(np.linalg.norm(p.getBaseVelocity(uid, physicsClientId=c)[0]))
+            speed = math.hypot(*p.getBaseVelocity(uid, physicsClientId=c)[0])
             if speed > FAST_PART_SPEED and uid not in self._moving:
                 self._moving.add(uid)
                 self.event("moving", f"{name} moves at {speed * 1000:.0f} mm/s with nothing holding it")
@@ -342,10 +343,11 @@ class BulletBackend:
 
     def _rating(self, arm: BulletArm) -> None:
         """A wrist load above the sensor's rating ends the run."""
-        w = arm.wrench()
+        fx, fy, fz, tx, ty, tz = arm.reading()
         force, torque = arm.spec.sensor_rating
-        if float(np.dot(w[:3], w[:3])) <= force * force and float(np.dot(w[3:], w[3:])) <= torque * torque:
+        if fx * fx + fy * fy + fz * fz <= force * force and tx * tx + ty * ty + tz * tz <= torque * torque:
             return  # within the rating along any axis (no axis reads more than the magnitude)
+        w = arm.wrench()
         local = arm.in_hand_axes(w)
         f, t = float(np.max(np.abs(local[:3]))), float(np.max(np.abs(local[3:])))
         if f > force or t > torque:

@@ -146,6 +146,8 @@ class BulletArm:
         self.finger_set = hi / 2  # each finger's set-point: its distance from the centre line
         self._applied_set = self.finger_set
         self.forces = [ARM_FORCE] * self.robot.dof
+        self._position_gains = [POSITION_GAIN] * len(self.joints)
+        self._velocity_gains = [VELOCITY_GAIN] * len(self.joints)
         self._apply_arm()
         self._apply_fingers()
         self._filtered = np.zeros(6)
@@ -161,9 +163,8 @@ class BulletArm:
     # ---- joints and fingers ---------------------------------------------------------------------
     def _apply_arm(self) -> None:
         p.setJointMotorControlArray(self.uid, self.joints, p.POSITION_CONTROL,
-                                    targetPositions=[float(v) for v in self.target],
-                                    forces=self.forces, positionGains=[POSITION_GAIN] * len(self.joints),
-                                    velocityGains=[VELOCITY_GAIN] * len(self.joints),
+                                    targetPositions=self.target.tolist(), forces=self.forces,
+                                    positionGains=self._position_gains, velocityGains=self._velocity_gains,
                                     physicsClientId=self.sim.client)
 
     def _apply_fingers(self) -> None:
@@ -200,7 +201,7 @@ class BulletArm:
 
     def command(self, q: FloatArray) -> None:
         """A new joint set-point."""
-        self.target = q
+        self.target = np.asarray(q, dtype=np.float64)
         self._apply_arm()
 
     def command_gripper(self, opening: float) -> None:
@@ -429,6 +430,10 @@ class BulletArm:
     def wrench(self) -> FloatArray:
         """The reading: environment on hand, station frame, torque about the tool point (filtered)."""
         return self._filtered.copy()
+
+    def reading(self) -> list[float]:
+        """The same reading as six Python floats (for the per-step rating check)."""
+        return self._filtered.tolist()  # type: ignore[no-any-return]
 
     def in_hand_axes(self, wrench: FloatArray) -> FloatArray:
         """A station-frame wrench in the tool's axes (for the sensor's per-axis rating)."""

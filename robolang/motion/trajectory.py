@@ -257,6 +257,22 @@ class Trajectory:
         """Positions at time ``t``."""
         return self.sample(t)[0]
 
+    def positions(self, times: FloatArray) -> FloatArray:
+        """Positions at each of the ascending ``times``, shape (N, n): the same values as
+        :meth:`sample` gives, gathered without its per-call conversions (a planner samples a
+        motion every 2 ms to find its peak tool speed)."""
+        out = np.empty((len(times), len(self.start)))
+        k, last = 0, len(self.starts) - 1
+        for i, t in enumerate(times.tolist()):
+            if not self.segments or t >= self.duration:
+                out[i] = self.end if self.segments else self.start
+                continue
+            t = max(t, 0.0)
+            while k < last and self.starts[k + 1] <= t:
+                k += 1
+            out[i] = self.segments[k].at_time(t - self.starts[k])[0]
+        return out
+
 
 def stationary(q: FloatArray) -> Trajectory:
     """A trajectory that stays at ``q`` (zero duration)."""

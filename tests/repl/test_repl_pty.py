@@ -202,6 +202,7 @@ def test_sigterm_ends_the_session_with_143_and_a_closed_recording(tmp_path: Path
     t.child.kill(signal.SIGTERM)
     assert t.close() == 143
     times, _ = read(rec).series("/series/barm/q_actual")
-    # cut short (the move takes 20 s) with the recording closed; how far it got depends on the
-    # machine's speed, so only "it had started" is asserted
-    assert 0.0 < times[-1] < 20.0
+    # cut short (the move takes 20 s) with the recording closed and readable; how far it got
+    # depends on the machine's speed (on a busy machine the signal can come before the first
+    # tick), so only "it did not finish" is asserted
+    assert len(times) >= 1 and 0.0 <= times[-1] < 20.0

@@ -145,7 +145,7 @@ def peak_tool_speed(robot: Robot, traj: Trajectory) -> tuple[float, float]:
         return 0.0, 0.0
     n = min(MAX_SPEED_SAMPLES, max(2, math.ceil(traj.duration / SPEED_SAMPLE_TIME) + 1))
     times = np.linspace(0.0, traj.duration, n)
-    q = np.array([traj.sample(float(t))[0] for t in times])
+    q = traj.positions(times)
     points = robot.fk(q)[:, :3, 3]
     speeds = np.linalg.norm(np.diff(points, axis=0), axis=1) / np.diff(times)
     i = int(np.argmax(speeds))
