@@ -51,8 +51,8 @@ ALLOWED: dict[str, set[str]] = {
     "app": LEAVES | GEOMETRY | FRONT_ENDS | WORLD | {"runtime", "task"},
     # robolang sweep: many runs of the application layer over cell and program variations
     "sweep": LEAVES | FRONT_ENDS | WORLD | GEOMETRY | {"runtime", "app"},
-    # robolang lsp: the checkers and the session's incremental checking over the protocol
-    "lsp": LEAVES | SYNTAX | FRONT_ENDS | WORLD | GEOMETRY | {"runtime", "app", "session"},
+    # robolang lsp: the checkers (AL, AML, task, GDP) and the session's incremental checking over the protocol
+    "lsp": LEAVES | SYNTAX | FRONT_ENDS | WORLD | GEOMETRY | {"runtime", "app", "session", "task"},
     "session": LEAVES | SYNTAX | GEOMETRY | FRONT_ENDS | WORLD | {"runtime", "app"},
     "repl": LEAVES | FRONT_ENDS | WORLD | GEOMETRY | {"runtime", "session", "app"},
     "cli": LEAVES | SYNTAX | GEOMETRY | FRONT_ENDS | WORLD | {"runtime", "task", "app", "session", "repl",
