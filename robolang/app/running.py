@@ -28,6 +28,7 @@ from robolang.runtime.executor import RunEvent, RunOptions, RunResult
 from robolang.source import SourceFile
 
 if TYPE_CHECKING:
+    from robolang.ir import nodes as ir
     from robolang.task.synth import Synthesis
     from robolang.workcell.cell import Cell
 
@@ -66,6 +67,11 @@ class RunRequest:
     trajectory: str | None = None
     camera: tuple[float, float, float] | None = None
     title: str | None = None  # how the closing line names the program (a task's synthesised AL)
+    #: a cell already built (a sweep's varied cell): used instead of loading ``cell``, which then
+    #: only names it in the report; ``robot`` and ``without`` still apply
+    loaded_cell: Cell | None = None
+    #: applied to the checked program before it runs (a sweep's ``--set`` of program constants)
+    edit: Callable[[ir.Program], ir.Program] | None = None
 
     def outputs(self) -> dict[str, str | None]:
         """The output options and their files."""
@@ -115,7 +121,7 @@ def run_program(request: RunRequest, view: RunView,
         if request.report:
             check_output("report", request.report)  # first: every failure after it is reported
         if dialect == "task":
-            return _run_task(request, view, sink)
+            return _run_task(request, view, sink, on_result)
         return _check_and_run(request, dialect, view, sink, on_result)
     except BadInput as exc:
         if not str(exc).startswith("--report"):
@@ -175,10 +181,12 @@ def _check_physics_tick(tick_hz: float) -> None:
                        f"(--backend bullet): use one of {', '.join(map(str, accepted))}")
 
 
-def load_run_cell(name: str | None, dialect: str, robot: str | None, without: Sequence[str] = ()) -> Cell:
+def load_run_cell(name: str | None, dialect: str, robot: str | None, without: Sequence[str] = (),
+                  loaded: Cell | None = None) -> Cell:
     """The cell a run uses, by name or file (or the dialect's default); a bad cell is BadInput.
 
-    ``robot`` replaces its first arm's model; ``without`` leaves bodies or holes out.
+    ``loaded``: a cell already built, used instead of reading ``name``. ``robot`` replaces its
+    first arm's model; ``without`` leaves bodies or holes out.
     """
     from robolang.kinematics.robot import RobotModelError, robot as robot_model
     from robolang.workcell.cell import CellError, load_cell
@@ -186,7 +194,7 @@ def load_run_cell(name: str | None, dialect: str, robot: str | None, without: Se
     try:
         if robot is not None:
             robot_model(robot)
-        cell = load_cell(name or DEFAULT_CELLS[dialect])
+        cell = loaded if loaded is not None else load_cell(name or DEFAULT_CELLS[dialect])
         if robot is not None:
             cell = with_robot(cell, robot)
         for body in without:
@@ -219,7 +227,7 @@ def _check_and_run(request: RunRequest, dialect: str, view: RunView, sink: Repor
     from robolang.runtime.report import report
 
     _validate(request, dialect)
-    cell = load_run_cell(request.cell, dialect, request.robot, request.without)
+    cell = load_run_cell(request.cell, dialect, request.robot, request.without, request.loaded_cell)
     sink.cell_name = cell.name
     program, diagnostics, sources = _check(request, dialect, cell)
     if diagnostics:
@@ -229,6 +237,8 @@ def _check_and_run(request: RunRequest, dialect: str, view: RunView, sink: Repor
         sink.failed("error", f"{len(errors)} error(s) before running", EXIT_PROGRAM_ERROR, diagnostics)
         view.line(f"{request.file}: {len(errors)} error{'s' if len(errors) != 1 else ''}; not run")
         return EXIT_PROGRAM_ERROR
+    if request.edit is not None:
+        program = request.edit(program)
     result = _execute(request, program, cell, view, sources, diagnostics, sink)
     report_failure: OutputFailure | None = None
     try:
@@ -287,8 +297,11 @@ def closing_line(title: str, result: RunResult) -> str:
 
 # ---- task files ------------------------------------------------------------------------------
 
-def synthesize_file(path_text: str, cell_name: str | None, view: RunView) -> Synthesis | None:
-    """Parse and synthesise a task file; its diagnostics go to ``view``; None if it has errors."""
+def synthesize_file(path_text: str, cell_name: str | Cell | None, view: RunView) -> Synthesis | None:
+    """Parse and synthesise a task file; its diagnostics go to ``view``; None if it has errors.
+
+    ``cell_name``: a cell name or file, or a cell already built (None: the task's WORLD says).
+    """
     from robolang.diagnostics import RobolangError
     from robolang.task.language import parse
     from robolang.task.synth import synthesize
@@ -302,7 +315,9 @@ def synthesize_file(path_text: str, cell_name: str | None, view: RunView) -> Syn
     except (OSError, UnicodeDecodeError) as exc:
         raise BadInput(f"cannot read {path_text}: {getattr(exc, 'strerror', None) or exc}") from None
     try:
-        cell = load_cell(cell_name) if cell_name else None
+        cell = load_cell(cell_name) if isinstance(cell_name, str) and cell_name else None
+        if cell_name is not None and not isinstance(cell_name, str):
+            cell = cell_name
     except CellError as exc:
         raise BadInput(str(exc)) from None
     try:
@@ -316,11 +331,12 @@ def synthesize_file(path_text: str, cell_name: str | None, view: RunView) -> Syn
     return result
 
 
-def _run_task(request: RunRequest, view: RunView, sink: ReportSink) -> int:
-    """A task file: synthesise, run the AL, check the goal relations at the end."""
+def _run_task(request: RunRequest, view: RunView, sink: ReportSink,
+              on_result: Callable[[RunResult], None] | None = None) -> int:
+    """A task file: synthesise, run the AL (its result to ``on_result``), check the goal relations."""
     from robolang.task.synth import verify
 
-    synthesis = synthesize_file(request.file, request.cell, view)
+    synthesis = synthesize_file(request.file, request.loaded_cell or request.cell, view)
     if synthesis is None:
         sink.failed("error", "the task could not be synthesised", EXIT_PROGRAM_ERROR)
         return EXIT_PROGRAM_ERROR
@@ -331,8 +347,14 @@ def _run_task(request: RunRequest, view: RunView, sink: ReportSink) -> int:
         program = Path(folder) / (Path(request.file).stem + ".al")
         program.write_text(synthesis.program, encoding="utf-8")
         inner = replace(request, file=str(program), cell=str(synthesis.cell.source), dialect="al",
-                        title=f"{request.file} (its synthesised AL)")
-        code = _check_and_run(inner, "al", view, sink, captured.append)
+                        title=f"{request.file} (its synthesised AL)",
+                        loaded_cell=synthesis.cell if request.loaded_cell is not None else None)
+        def keep(result: RunResult) -> None:
+            captured.append(result)
+            if on_result is not None:
+                on_result(result)
+
+        code = _check_and_run(inner, "al", view, sink, keep)
     if not captured or captured[0].status != "ok":
         return code
     checks = verify(synthesis, dict(captured[0].objects))

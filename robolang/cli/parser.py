@@ -157,30 +157,36 @@ def _sweep(sub: Any) -> None:
     p = _command(sub, "sweep", "run a program many times over cell and program variations (Dask)")
     p.add_argument("file", metavar="FILE", nargs="?",
                    help=".al, .aml or .task program, or a sweep file (.toml) that says the whole study")
-    p.add_argument("--cell", help=CELL_HELP)
-    p.add_argument("--backend", choices=("kinematic", "bullet"), default="bullet",
+    p.add_argument("--cell", help=CELL_HELP + "; a task's WORLD by default")
+    # the study's options default to None: with a sweep file, those given here override the file's
+    p.add_argument("--backend", choices=("kinematic", "bullet"), default=None,
                    help="the backend of every run (default bullet)")
     p.add_argument("--vary", action="append", metavar="NAME=SPEC",
                    help="a cell path (bloque.at.x, tornillo.mass) or a program constant and its values: "
                         "FROM:TO:STEP, a list A,B,C, or normal(MEAN, SD) / uniform(LO, HI) with --samples "
-                        "(user units: -3mm:3mm:1mm)")
+                        "(user units: -3mm:3mm:1mm; coordinates are offsets from the cell's)")
     p.add_argument("--set", action="append", metavar="NAME=VALUE",
                    help="a program constant fixed for every run (a top-level variable the program assigns)")
-    p.add_argument("--samples", type=int, metavar="N", help="Monte Carlo: N random runs instead of the grid")
-    p.add_argument("--seed", type=int, default=0, help="the random seed of --samples (default 0)")
+    p.add_argument("--samples", type=int, metavar="N",
+                   help="Monte Carlo: N draws of the distributions at each grid point")
+    p.add_argument("--seed", type=int, default=None, help="the random seed of --samples (default 0)")
     p.add_argument("--programs", metavar="GLOB", help="run every program matching GLOB (e.g. students/*.al)")
     p.add_argument("--measure", action="append", metavar="FIELD",
-                   help="a report figure to tabulate (e.g. objects.tornillo.position_mm.z, peak_force_N, "
-                        "sim_time_s, printed)")
+                   help="a report figure to tabulate (e.g. objects.tornillo.position_mm.z, sim_time_s, "
+                        "arms.barm.joints.0, print.1 (the first PRINT's number), printed)")
+    p.add_argument("--require", action="append", metavar="FIELD=LOW:HIGH",
+                   help="an ok run whose FIELD is outside LOW..HIGH is 'unmet' "
+                        "(e.g. objects.tornillo.position_mm.z=62mm:65mm)")
     p.add_argument("--workers", type=int, metavar="K", help="local worker processes (default: one per core)")
     p.add_argument("--scheduler", metavar="ADDRESS",
                    help="send the runs to this Dask scheduler (tcp://host:8786) instead of a local cluster")
-    p.add_argument("--out", metavar="DIR", help="write results.parquet, results.csv and the pictures here")
+    p.add_argument("--out", metavar="DIR",
+                   help="write results.parquet, results.csv and the pictures here (default: STEM-sweep)")
     _switch(p, "--resume", "continue the sweep in --out without redoing its finished runs")
     _switch(p, "--quiet", "no progress bar")
     _switch(p, "--json", "print the summary as JSON")
     _dialect(p)
-    p.add_argument("--max-sim-time", type=positive_float, default=3600.0, metavar="S",
+    p.add_argument("--max-sim-time", type=positive_float, default=None, metavar="S",
                    help="stop each run after S seconds of simulated time (default 3600)")
 
 

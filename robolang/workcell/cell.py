@@ -95,6 +95,14 @@ SURFACE_KEYS = ("name", "height", "stiffness_N_per_mm", "region", "holes")
 def load_cell_file(path: Path) -> Cell:
     """Read and validate a cell file; every error names the file, the line and the value."""
     text, data = read_toml(path, "cell file", CellError)
+    return cell_from_data(path, text, data)
+
+
+def cell_from_data(path: Path, text: str, data: dict[str, Any]) -> Cell:
+    """The cell a cell file's ``data`` describes, maybe edited first (a sweep's variation).
+
+    ``text`` is the file's text: messages name ``path`` and the lines where the keys are written.
+    """
     place = Place(str(path), tuple(text.splitlines()))
     return _cell(data, path, place, table_lines(text, "arm"), table_lines(text, "surface"),
                  table_lines(text, "body"))
