@@ -345,7 +345,9 @@ class BulletBackend:
         """A wrist load above the sensor's rating ends the run."""
         fx, fy, fz, tx, ty, tz = arm.reading()
         force, torque = arm.spec.sensor_rating
-        if fx * fx + fy * fy + fz * fz <= force * force and tx * tx + ty * ty + tz * tz <= torque * torque:
+        f2, t2 = fx * fx + fy * fy + fz * fz, tx * tx + ty * ty + tz * tz
+        arm.peak_squares = (max(arm.peak_squares[0], f2), max(arm.peak_squares[1], t2))
+        if f2 <= force * force and t2 <= torque * torque:
             return  # within the rating along any axis (no axis reads more than the magnitude)
         w = arm.wrench()
         local = arm.in_hand_axes(w)
@@ -405,6 +407,11 @@ class BulletBackend:
                 else:  # self-locking: a bolt let go does not unwind
                     lin, ang = p.getBaseVelocity(uid, physicsClientId=c)
                     p.resetBaseVelocity(uid, lin, [ang[0], ang[1], 0.0], physicsClientId=c)
+
+    def peak_wrench(self, arm: str) -> tuple[float, float]:
+        """The largest force and torque magnitude of the (filtered) reading after a control tick."""
+        f2, t2 = self.arms[arm].peak_squares
+        return math.sqrt(f2), math.sqrt(t2)
 
     def wrench(self, arm: str) -> FloatArray:
         """Tared wrist wrench: environment on hand, station frame, torque about the tool point."""

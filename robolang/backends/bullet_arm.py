@@ -151,6 +151,8 @@ class BulletArm:
         self._apply_arm()
         self._apply_fingers()
         self._filtered = np.zeros(6)
+        #: the largest squared force and torque magnitude read after a control tick (N², N²·m²)
+        self.peak_squares = (0.0, 0.0)
         #: a torque (N·m, station frame) the backend applied to the hand in this step on the part's
         #: behalf (a thread's): the environment's, though no contact carries it
         self.applied_torque = np.zeros(3)

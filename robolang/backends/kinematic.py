@@ -37,6 +37,7 @@ class KinematicBackend:
         self._wrench = {name: np.zeros(6) for name in cell.arms}
         self._q_next: dict[str, FloatArray] = {}
         self._stale: set[str] = set()  # arms whose wrench must be recomputed (lazily)
+        self._peak = {name: (0.0, 0.0) for name in cell.arms}
         self.time = 0.0
 
     def joint_positions(self, arm: str) -> FloatArray:
@@ -71,6 +72,11 @@ class KinematicBackend:
             self._grip[arm] = goal if abs(goal - now) <= travel else now + travel * np.sign(goal - now)
         self.time += dt
         self._stale = set(self.cell.arms) if self.cell.surfaces else set()
+        for arm in list(self._stale):  # (only a cell with surfaces scripts a wrench)
+            w = self.wrench(arm)
+            f, t = float(np.linalg.norm(w[:3])), float(np.linalg.norm(w[3:]))
+            peak = self._peak[arm]
+            self._peak[arm] = (max(peak[0], f), max(peak[1], t))
 
     def _scripted_wrench(self, arm: str) -> FloatArray:
         tool = self.cell.arms[arm].robot.fk(self._q[arm])
@@ -93,6 +99,10 @@ class KinematicBackend:
             self._wrench[arm] = self._scripted_wrench(arm)
             self._stale.discard(arm)
         return self._wrench[arm].copy()
+
+    def peak_wrench(self, arm: str) -> tuple[float, float]:
+        """The largest scripted force and torque magnitude after a step."""
+        return self._peak[arm]
 
     def pinch(self, arm: str) -> tuple[float, float]:
         """No bodies, no pinch."""

@@ -88,6 +88,14 @@ class Backend(Protocol):
         """Left and right finger pinch forces (N)."""
         ...
 
+    def peak_wrench(self, arm: str) -> tuple[float, float]:
+        """The largest force (N) and torque (N·m) magnitude the wrist has read so far.
+
+        Read after every control tick the backend advanced (an exact backend that jumps over
+        unwatched ticks reads at the ticks it lands on).
+        """
+        ...
+
     def attach(self, arm: str, name: str, relation: FloatArray) -> None:
         """The program affixed frame ``name`` to the arm at ``relation`` (tool ← frame)."""
         ...

@@ -66,7 +66,7 @@ def replay(log: JointLog, cell: Cell, world: Backend, path: Path, tick_hz: float
     for name, spec in cell.arms.items():
         q = world.joint_positions(name)
         arms_out[name] = {"joints": q, "robot": spec.robot, "tool_frame": spec.robot.fk(q),
-                          "gripper": world.gripper(name)[0]}
+                          "gripper": world.gripper(name)[0], "peak_wrench": world.peak_wrench(name)}
     event = RunEvent(round(sim_time, 6), str(path), 0, "print",
                      f"replayed {len(log.times)} samples over {float(log.times[-1] - log.times[0]):.3f} s")
     return RunResult("ok", "", 0, sim_time, 0, [event], [], arms_out, dict(world.object_poses()))

@@ -50,6 +50,9 @@ def _arm_json(arm: dict[str, Any]) -> dict[str, Any]:
         "joint_units": [j.unit for j in robot.joints],
         "tool_frame": _frame_mm(arm["tool_frame"]),
         "gripper_mm": _clean(arm["gripper"] * 1000.0),
+        # the wrist's largest force and torque magnitude over the run (the sensor's reading)
+        "peak_force_N": _clean(arm["peak_wrench"][0]),
+        "peak_torque_N_m": _clean(arm["peak_wrench"][1]),
     }
 
 

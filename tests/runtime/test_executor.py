@@ -148,6 +148,11 @@ def test_a_force_monitor_trips_when_the_plate_pushes_back(tmp_path: Path) -> Non
     # braking continues into the plate only a little
     z = tool(r)[2, 3] / INCH
     assert 1.9 < z < 2.0
+    # the report's peak: the plate's push at the deepest point braking reached (20 N/mm), no torque
+    peak_force, peak_torque = r.arms["barm"]["peak_wrench"]
+    assert peak_force >= force
+    assert peak_force == pytest.approx(20000.0 * (2.0 - z) * INCH, rel=1e-6)
+    assert peak_torque == pytest.approx(0.0, abs=1e-9)
 
 
 def test_a_monitor_abort_ends_the_program_with_exit_3(tmp_path: Path) -> None:

@@ -135,6 +135,9 @@ def test_the_seeds_force_test_trips_near_its_threshold_at_its_own_speed(tmp_path
     assert 10 * OUNCE_FORCE < trip < 40.0
     stop = next(e.text for e in r.events if e.kind == "stop")
     assert float(stop.split(" in ")[1].split()[0]) < 1.0  # mm
+    # the report's peak wrist force: at least the reading that tripped, within the rating
+    peak_force, _ = r.arms["barm"]["peak_wrench"]
+    assert trip <= peak_force < 130.0
 
 
 def test_the_python_api_refuses_a_tick_that_is_not_a_whole_number_of_physics_steps() -> None:

@@ -130,6 +130,7 @@ class Executor:
                 "robot": robot,
                 "tool_frame": robot.fk(q),
                 "gripper": opening,
+                "peak_wrench": self.backend.peak_wrench(name),
             }
         return arms
 
