@@ -173,7 +173,8 @@ def _sweep(sub: Any) -> None:
     p.add_argument("--programs", metavar="GLOB", help="run every program matching GLOB (e.g. students/*.al)")
     p.add_argument("--measure", action="append", metavar="FIELD",
                    help="a report figure to tabulate (e.g. objects.tornillo.position_mm.z, sim_time_s, "
-                        "arms.barm.joints.0, print.1 (the first PRINT's number), printed)")
+                        "final.peak_force_N, arms.barm.joints.0, print.1 (the first PRINT's number), "
+                        "printed)")
     p.add_argument("--require", action="append", metavar="FIELD=LOW:HIGH",
                    help="an ok run whose FIELD is outside LOW..HIGH is 'unmet' "
                         "(e.g. objects.tornillo.position_mm.z=62mm:65mm)")
