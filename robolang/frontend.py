@@ -173,6 +173,20 @@ class SpanTransformer(Transformer[Token, Any]):
         return token_span(self.source, tok)
 
 
+class GivenSpans:
+    """A mixin for a :class:`SpanTransformer` driven by :mod:`robolang.checking.lalr`.
+
+    There a rule method's ``meta`` is already the rule's span (None for an empty rule, which
+    Lark places at the end of the file), so nothing is converted.
+    """
+
+    source: SourceFile
+
+    def _span(self, meta: Any) -> Span:
+        span: Span = meta if meta is not None else self.source.end_span()
+        return span
+
+
 #: How deep the front ends may recurse (nested blocks, long operator chains). Python's default
 #: of 1000 made a 500-term sum an internal error; much deeper would risk the C stack.
 RECURSION_LIMIT = 6000

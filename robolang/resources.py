@@ -92,3 +92,8 @@ def _private(info: os.stat_result) -> bool:
     """Owned by this user and writable by nobody else (always true where there are no uids)."""
     getuid = getattr(os, "getuid", None)
     return getuid is None or (info.st_uid == getuid() and not info.st_mode & 0o022)
+
+
+def parse_table_path(name: str) -> Path:
+    """Where the prebuilt LALR tables of grammar ``name`` ship (see :mod:`robolang.checking.lalr`)."""
+    return _PACKAGE_DIR / "grammar_tables" / f"{name}.json"

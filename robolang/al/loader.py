@@ -12,8 +12,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from robolang.al import nodes as n
-from robolang.al.parser import parse_tree
-from robolang.al.transform import to_program
+from robolang.al.parser import parse_program
 from robolang.diagnostics import Diagnostic, RobolangError, error
 from robolang.source import SourceFile
 
@@ -34,7 +33,7 @@ class Loaded:
 
 def parse_source(source: SourceFile) -> tuple[n.Program, list[Diagnostic]]:
     """Parse one file (no includes); raises RobolangError on a syntax error."""
-    return to_program(parse_tree(source), source)
+    return parse_program(source)
 
 
 class _Loader:

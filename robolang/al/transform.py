@@ -17,7 +17,7 @@ from lark.tree import Meta
 from robolang.al import nodes as n
 from robolang.checking.transform import DialectTransformer, tree_nodes as _nodes
 from robolang.diagnostics import Diagnostic, RobolangError, error, warning
-from robolang.frontend import SpanTransformer
+from robolang.frontend import GivenSpans, SpanTransformer
 from robolang.source import SourceFile, Span
 
 _KEYWORD_TYPES = frozenset({"SCALAR", "VECTOR", "ROT", "FRAME", "TRANS", "EVENT"})
@@ -509,6 +509,10 @@ class _Climber:
 
 def _unquote(tok: Token) -> str:
     return str(tok)[1:-1].replace('""', '"')
+
+
+class FastAlTransformer(GivenSpans, AlTransformer):
+    """The same rule methods, called by :mod:`robolang.checking.lalr` with spans for metas."""
 
 
 def to_program(tree: Tree[Token], source: SourceFile) -> tuple[n.Program, list[Diagnostic]]:

@@ -17,13 +17,12 @@ def check_source(source: SourceFile, robot: str = DEFAULT_ROBOT, strict: bool = 
                  frames: tuple[str, ...] = ()) -> Checked:
     """Parse and check one AML program for ``robot``; ``frames``: the workcell's named frames."""
     from robolang.aml.check import check_program
-    from robolang.aml.parser import parse_tree
-    from robolang.aml.transform import to_program
+    from robolang.aml.parser import parse_program
 
     try:
         with front_end_pass():
             try:
-                program = to_program(parse_tree(source), source)
+                program = parse_program(source)
             except RobolangError as exc:
                 return Checked(None, exc.diagnostics, {source.name: source})
             result = check_program(program, robot, (source.name,), strict, frames)

@@ -1,13 +1,18 @@
-"""Loads grammars/aml.lark once and parses AML text into a Lark tree (syntax errors → Diagnostics)."""
+"""Parses AML text: the fast table-driven path, and Lark's tree (syntax errors → Diagnostics)."""
 
 from __future__ import annotations
 
 import functools
+from typing import TYPE_CHECKING
 
 from lark import Lark, Token, Tree
 
+from robolang.checking.lalr import FastParser, extract, shipped_tables
 from robolang.frontend import load_grammar, parse_or_raise
 from robolang.source import SourceFile
+
+if TYPE_CHECKING:
+    from robolang.aml import nodes as n
 
 #: The reserved words of AML (upper case).
 KEYWORDS = frozenset(
@@ -17,8 +22,14 @@ KEYWORDS = frozenset(
 
 @functools.cache
 def aml_parser() -> Lark:
-    """The LALR parser for AML, built once per process (the parse table is cached on disk)."""
+    """Lark's LALR parser for AML (syntax errors, REPL inputs); built once, its table cached on disk."""
     return load_grammar("aml", KEYWORDS, ("start", "expr", "stmt"))
+
+
+@functools.cache
+def fast_parser() -> FastParser:
+    """The fast parser of AML: the shipped tables, or (when stale) those of :func:`aml_parser`."""
+    return FastParser(shipped_tables("aml") or extract(aml_parser(), "aml"), KEYWORDS)
 
 
 def parse_tree(source: SourceFile, start: str = "start") -> Tree[Token]:
@@ -27,3 +38,15 @@ def parse_tree(source: SourceFile, start: str = "start") -> Tree[Token]:
 
     parser = aml_parser()
     return parse_or_raise(parser, source, start, lambda exc: explain(exc, source, parser))
+
+
+def parse_program(source: SourceFile) -> n.Program:
+    """The nodes of one AML file; raises RobolangError on a syntax error (see the AL parser)."""
+    from robolang.aml.transform import FastAmlTransformer, to_program
+    from robolang.checking.lalr import FastPathFailed
+
+    try:
+        program: n.Program = fast_parser().parse(source.text, source.name, FastAmlTransformer(source))
+    except FastPathFailed:
+        return to_program(parse_tree(source), source)
+    return program

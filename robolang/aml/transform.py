@@ -9,6 +9,7 @@ from lark.tree import Meta
 
 from robolang.aml import nodes as n
 from robolang.checking.transform import DialectTransformer, tree_nodes as _nodes
+from robolang.frontend import GivenSpans
 from robolang.source import SourceFile
 
 _RELATIONS = {"LT": "<", "LE": "<=", "EQ": "=", "NE": "<>", "GE": ">=", "GT": ">", "~=": "<>", "#": "<>"}
@@ -124,6 +125,10 @@ class AmlTransformer(DialectTransformer):
         head = children[0]
         args = children[1] if len(children) > 1 else ()
         return n.Call(str(head), tuple(args), self._span(meta), self._tok(head))
+
+
+class FastAmlTransformer(GivenSpans, AmlTransformer):
+    """The same rule methods, called by :mod:`robolang.checking.lalr` with spans for metas."""
 
 
 def to_program(tree: Tree[Token], source: SourceFile) -> n.Program:

@@ -14,6 +14,7 @@ from robolang.al.transform import to_program
 from robolang.diagnostics import Diagnostic, RobolangError, render_all
 from robolang.ir import nodes as ir, types as t
 from robolang.source import SourceFile
+from tests.al.fast_path import same_as_tree
 
 
 def parse(text: str, start: str = "start") -> Any:
@@ -24,6 +25,7 @@ def parse(text: str, start: str = "start") -> Any:
     except RobolangError as exc:
         pytest.fail(f"{text!r} did not parse: {render_all(exc.diagnostics, {'<t>': source})}")
     node, _ = to_program(tree, source)
+    assert same_as_tree("al", source, start) is None, same_as_tree("al", source, start)
     return node
 
 
@@ -47,6 +49,7 @@ def syntax_error(text: str, start: str = "start") -> Diagnostic:
     with pytest.raises(RobolangError) as info:
         to_program(parse_tree(source, start), source)
     assert len(info.value.diagnostics) == 1
+    assert same_as_tree("al", source, start) is None, same_as_tree("al", source, start)
     return info.value.diagnostics[0]
 
 

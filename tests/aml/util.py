@@ -16,6 +16,7 @@ from robolang.aml.transform import to_program
 from robolang.diagnostics import Diagnostic, RobolangError, render_all
 from robolang.ir import nodes as ir
 from robolang.source import SourceFile, Span
+from tests.al.fast_path import same_as_tree
 from tests.al.util import walk
 
 INCH = 0.0254
@@ -29,6 +30,7 @@ def parse(text: str, start: str = "start") -> Any:
         tree = parse_tree(source, start)
     except RobolangError as exc:
         pytest.fail(f"{text!r} did not parse: {render_all(exc.diagnostics, {'<t>': source})}")
+    assert same_as_tree("aml", source, start) is None, same_as_tree("aml", source, start)
     return to_program(tree, source)
 
 
@@ -46,6 +48,7 @@ def syntax_error(text: str, start: str = "start") -> Diagnostic:
     with pytest.raises(RobolangError) as info:
         to_program(parse_tree(source, start), source)
     assert len(info.value.diagnostics) == 1
+    assert same_as_tree("aml", source, start) is None, same_as_tree("aml", source, start)
     return info.value.diagnostics[0]
 
 

@@ -25,6 +25,8 @@ def test_wheel_ships_grammars_and_models(tmp_path: Path) -> None:
         assert f"robolang/grammars/{g}" in names
     assert "robolang/kinematics/models/puma560.toml" in names
     assert "robolang/py.typed" in names
+    # the parse tables of the fast path ship too (robolang.checking.lalr)
+    assert {"robolang/grammar_tables/al.json", "robolang/grammar_tables/aml.json"} <= names
     # installed from the wheel (unpacked as site-packages would hold it), the resolver
     # finds the packaged copy, not the repository's
     site = tmp_path / "site"
@@ -38,13 +40,15 @@ def test_wheel_ships_grammars_and_models(tmp_path: Path) -> None:
     assert Path(models) == site / "robolang" / "kinematics" / "models"
     # and both front ends parse with the packaged grammars (al.lark and aml.lark %import common)
     probe = ("import robolang, robolang.al as al, robolang.aml as aml;"
+             "from robolang.checking.lalr import shipped_tables;"
              "print(robolang.__file__);"
-             "print(al.check_text('x ← 2*inches').ok, aml.check_text('MOVE(<1, 4>, <10, 20>);').ok)")
+             "print(al.check_text('x ← 2*inches').ok, aml.check_text('MOVE(<1, 4>, <10, 20>);').ok,"
+             " shipped_tables('al') is not None and shipped_tables('aml') is not None)")
     out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
                          check=True, cwd=tmp_path, env={"PYTHONPATH": str(site)})
     package, verdicts = out.stdout.splitlines()
     assert Path(package).is_relative_to(site)
-    assert verdicts == "True True"
+    assert verdicts == "True True True"
 
 
 def test_source_checkout_resolves_top_level_grammars() -> None:

@@ -8,7 +8,7 @@ from robolang.al import nodes as n
 from robolang.frontend import with_article
 from robolang.ir import types as t
 from robolang.ir.types import dim_text
-from robolang.units import DIMENSIONLESS, Dim
+from robolang.units import DIMENSIONLESS, NAMED_DIMENSIONS, Dim
 
 UNIT_HINT = "multiply by a unit, e.g. 2*inches, 90*deg, 3*seconds, 10*ounces"
 
@@ -45,6 +45,28 @@ def is_plain_number(ty: t.Type) -> bool:
     return is_scalar(ty) and dim_of(ty) in (None, DIMENSIONLESS)
 
 
+#: Products and quotients already formed, by the identities of their operands (which the
+#: entries keep alive, so an id is never reused while it is a key). Hashing a Dim hashes four
+#: Fractions in Python code, a fifth of the checker's time on long programs.
+_FORMED: dict[tuple[str, int, int], tuple[Dim, Dim, Dim]] = {}
+_FORMED_MAX = 4096
+#: One object per dimension formed, the named ones first, so that the comparisons that follow
+#: (``dim in (None, LENGTH)``) mostly succeed on identity.
+_CANONICAL: dict[Dim, Dim] = {d: d for d in (DIMENSIONLESS, *NAMED_DIMENSIONS.values())}
+
+
+def _formed(op: str, a: Dim, b: Dim) -> Dim:
+    key = (op, id(a), id(b))
+    hit = _FORMED.get(key)
+    if hit is not None and hit[0] is a and hit[1] is b:
+        return hit[2]
+    result = a * b if op == "*" else a / b
+    if len(_FORMED) < _FORMED_MAX:
+        result = _CANONICAL.setdefault(result, result)
+        _FORMED[key] = (a, b, result)
+    return result
+
+
 def mul_dims(a: Dim | None, b: Dim | None) -> Dim | None:
     """The dimension of a product."""
     # An operand of open dimension (a literal 0, or a plain SCALAR not yet assigned a dimension)
@@ -52,21 +74,21 @@ def mul_dims(a: Dim | None, b: Dim | None) -> Dim | None:
     # whose procedures use a variable before the main body assigns it.
     if a is None or b is None:
         return None
-    return a * b
+    return _formed("*", a, b)
 
 
 def div_dims(a: Dim | None, b: Dim | None) -> Dim | None:
     """The dimension of a quotient."""
     if a is None or b is None:
         return None
-    return a / b
+    return _formed("/", a, b)
 
 
 def unify(a: Dim | None, b: Dim | None) -> tuple[bool, Dim | None]:
     """Whether two dimensions agree (an open one agrees with any), and the one they make."""
     if a is None:
         return True, b
-    if b is None or a == b:
+    if b is None or a is b or a == b:
         return True, a
     return False, a
 

@@ -39,6 +39,8 @@ class ScopeStack:
         self.fresh: set[str] = set()  # names declared by the current REPL input
         self._typo_index: dict[str, set[str]] = {}
         self._long_names: dict[int, set[str]] = {}  # names too long for the index, by length
+        self._pending: list[str] = []  # names not yet in the index
+        self._stripped: dict[str, str] = {}  # each indexed name without its digits
 
     def lookup(self, key: str) -> Symbol | None:
         """The innermost symbol named ``key`` (lower case), or None."""
@@ -82,24 +84,38 @@ class ScopeStack:
     def index_name(self, key: str) -> None:
         """Remember a variable name for the typo check of later implicit declarations.
 
-        Names up to :data:`_INDEXED_LENGTH` characters go into the deletion index; a longer
-        name would cost memory quadratic in its length there (a 40 KB name: 1.6 GB), so it is
-        kept by length and compared directly (:func:`_one_edit_apart`).
+        The name waits in a list until a typo check needs the index (:meth:`typo_of`), so a
+        program that declares but never assigns a new variable builds none. Names up to
+        :data:`_INDEXED_LENGTH` characters go into the deletion index; a longer name would
+        cost memory quadratic in its length there (a 40 KB name: 1.6 GB), so it is kept by
+        length and compared directly (:func:`_one_edit_apart`).
         """
-        if len(key) > _INDEXED_LENGTH:
-            self._long_names.setdefault(len(key), set()).add(key)
-            return
-        for variant in _deletions(key):
-            self._typo_index.setdefault(variant, set()).add(key)
+        self._pending.append(key)
+
+    def _index_pending(self) -> None:
+        for key in self._pending:
+            if key in self._stripped:
+                continue
+            self._stripped[key] = _strip_digits(key)
+            if len(key) > _INDEXED_LENGTH:
+                self._long_names.setdefault(len(key), set()).add(key)
+                continue
+            for variant in _deletions(key):
+                self._typo_index.setdefault(variant, set()).add(key)
+        self._pending.clear()
 
     def typo_of(self, key: str) -> str | None:
         """A known variable one edit away from ``key`` (names that differ only in digits excepted).
 
         A deletion index keeps this O(len) per name; comparing with every variable (difflib)
-        made big programs quadratic.
+        made big programs quadratic. The digit-free spelling of each indexed name is kept, so
+        that ``value_12`` against its many neighbours ``value_13``, ``value_1`` … costs a
+        look-up each (building it for every candidate was most of the checker's time on
+        programs of many numbered variables).
         """
         if len(key) < 4:
             return None
+        self._index_pending()
         found: set[str] = set()
         if len(key) >= _INDEXED_LENGTH:
             for length in (len(key) - 1, len(key), len(key) + 1):
@@ -107,10 +123,13 @@ class ScopeStack:
         if len(key) <= _INDEXED_LENGTH + 1:
             for variant in _deletions(key):
                 found |= self._typo_index.get(variant, set())
-        for other in sorted(found - {key}):
-            if _strip_digits(other) != _strip_digits(key):
-                return other
-        return None
+        found.discard(key)
+        if not found:
+            return None
+        plain = _strip_digits(key)
+        stripped = self._stripped
+        close = [other for other in found if stripped[other] != plain]
+        return min(close) if close else None
 
 
 def soft(key: str, sym: Symbol) -> bool:
