@@ -24,6 +24,9 @@ nav:
   - World modelling (GDP): world-modelling.md
   - Task-level programming: task-level.md
   - Reproducibility: reproducibility.md
+  - Sweeps: sweeps.md
+  - Editors (language server): editors.md
+  - Performance: performance.md
   - Command line: cli.md
   - Architecture: architecture.md
   - Fuzzing: fuzzing.md

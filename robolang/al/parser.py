@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import functools
+import sys
 from typing import TYPE_CHECKING
 
 from lark import Lark, Token, Tree
 
 from robolang.al.keywords import KEYWORDS
-from robolang.checking.lalr import FastParser, extract, shipped_tables
+from robolang.checking.lalr import FastParser, extract, shipped_tables, write_table
 from robolang.frontend import load_grammar, parse_or_raise
 from robolang.source import SourceFile
 
@@ -53,3 +54,7 @@ def parse_program(source: SourceFile) -> tuple[n.Program, list[Diagnostic]]:
     except FastPathFailed:
         return to_program(parse_tree(source), source)
     return program, transformer.diagnostics
+
+
+if __name__ == "__main__":  # regenerate the shipped parse table: python -m robolang.al.parser
+    sys.stdout.write(f"wrote {write_table('al', al_parser())}\n")

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import functools
+import sys
 from typing import TYPE_CHECKING
 
 from lark import Lark, Token, Tree
 
-from robolang.checking.lalr import FastParser, extract, shipped_tables
+from robolang.checking.lalr import FastParser, extract, shipped_tables, write_table
 from robolang.frontend import load_grammar, parse_or_raise
 from robolang.source import SourceFile
 
@@ -50,3 +51,7 @@ def parse_program(source: SourceFile) -> n.Program:
     except FastPathFailed:
         return to_program(parse_tree(source), source)
     return program
+
+
+if __name__ == "__main__":  # regenerate the shipped parse table: python -m robolang.aml.parser
+    sys.stdout.write(f"wrote {write_table('aml', aml_parser())}\n")

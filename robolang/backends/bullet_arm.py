@@ -435,7 +435,7 @@ class BulletArm:
 
     def reading(self) -> list[float]:
         """The same reading as six Python floats (for the per-step rating check)."""
-        return self._filtered.tolist()  # type: ignore[no-any-return]
+        return list(self._filtered.tolist())
 
     def in_hand_axes(self, wrench: FloatArray) -> FloatArray:
         """A station-frame wrench in the tool's axes (for the sensor's per-axis rating)."""

@@ -15,7 +15,8 @@ and on very deep nesting it raises :class:`FastPathFailed`, and the caller parse
 Lark, whose exception the syntax-error catalogue explains. Diagnostics are therefore Lark's.
 A table whose grammar hash or Lark version does not match is not used: the tables are then
 extracted from the Lark parser at run time (the test ``tests/al/test_fast_parser.py`` fails
-first, saying how to regenerate them: ``python -m robolang.checking.lalr``).
+first, saying how to regenerate them: ``python -m robolang.al.parser`` and
+``python -m robolang.aml.parser``).
 """
 
 from __future__ import annotations
@@ -24,9 +25,7 @@ import hashlib
 import itertools
 import json
 import re
-import sys
 import types
-from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -363,22 +362,14 @@ class FastParser:
         raise FastPathFailed
 
 
-def write_tables(names: Iterable[str] = ("al", "aml")) -> list[Path]:
-    """Regenerate the shipped tables from the grammars (``python -m robolang.checking.lalr``)."""
-    from robolang.al.parser import al_parser
-    from robolang.aml.parser import aml_parser
+def write_table(name: str, parser: Lark) -> Path:
+    """Regenerate the shipped table of grammar ``name`` from its Lark ``parser``.
 
-    parsers = {"al": al_parser, "aml": aml_parser}
-    written = []
-    for name in names:
-        path = parse_table_path(name)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        data = extract(parsers[name](), name)
-        path.write_text(json.dumps(data, separators=(",", ":"), ensure_ascii=False) + "\n", encoding="utf-8")
-        written.append(path)
-    return written
-
-
-if __name__ == "__main__":
-    for written_path in write_tables(sys.argv[1:] or ("al", "aml")):
-        sys.stdout.write(f"wrote {written_path}\n")
+    Each front end's parser module does it for its grammar: ``python -m robolang.al.parser``
+    and ``python -m robolang.aml.parser`` (this package is below the front ends).
+    """
+    path = parse_table_path(name)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    data = extract(parser, name)
+    path.write_text(json.dumps(data, separators=(",", ":"), ensure_ascii=False) + "\n", encoding="utf-8")
+    return path

@@ -258,9 +258,11 @@ class Trajectory:
         return self.sample(t)[0]
 
     def positions(self, times: FloatArray) -> FloatArray:
-        """Positions at each of the ascending ``times``, shape (N, n): the same values as
-        :meth:`sample` gives, gathered without its per-call conversions (a planner samples a
-        motion every 2 ms to find its peak tool speed)."""
+        """Positions at each of the ascending ``times``, shape (N, n).
+
+        The same values as :meth:`sample` gives, gathered without its per-call conversions (a
+        planner samples a motion every 2 ms to find its peak tool speed).
+        """
         out = np.empty((len(times), len(self.start)))
         k, last = 0, len(self.starts) - 1
         for i, t in enumerate(times.tolist()):

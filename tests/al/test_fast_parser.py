@@ -18,7 +18,8 @@ from robolang.source import SourceFile
 from tests.al.fast_path import same_as_tree
 
 REPO = Path(__file__).resolve().parents[2]
-REGENERATE = "regenerate them: .venv/bin/python -m robolang.checking.lalr (commit robolang/grammar_tables/)"
+REGENERATE = ("regenerate them: .venv/bin/python -m robolang.al.parser; "
+              ".venv/bin/python -m robolang.aml.parser (commit robolang/grammar_tables/)")
 
 _PROGRAMS = sorted(
     p for folder in ("programs", "tests/fixtures", "docs")
