@@ -109,6 +109,21 @@ class LimitViolation:
         return self.lower - self.value if self.value < self.lower else self.value - self.upper
 
 
+#: Modules imported on first use (the IK solvers are not needed to load a model): by name.
+_LAZY: dict[str, Any] = {}
+
+
+def _ik_module() -> Any:
+    """:mod:`robolang.kinematics.ik.solve`, imported once.
+
+    (An import statement in every call costs more than a PUMA pose's validation.)
+    """
+    from robolang.kinematics.ik import solve
+
+    _LAZY["ik"] = solve
+    return solve
+
+
 def _matrix4(t: FloatArray) -> Matrix4:
     rows = [(float(r[0]), float(r[1]), float(r[2]), float(r[3])) for r in np.asarray(t, float)]
     return tuple(rows)
@@ -252,11 +267,11 @@ class Robot:
         ``status`` and ``message`` say why there is no solution. Raises ``ValueError``
         for malformed arguments.
         """
-        from robolang.kinematics.ik.solve import solve
-
         near_q = None if near is None else np.asarray(list(near) if not isinstance(
             near, np.ndarray) else near, dtype=np.float64)
-        return solve(self, target, config, near_q, position_only)
+        result: IKResult = (_LAZY.get("ik") or _ik_module()).solve(self, target, config, near_q,
+                                                                    position_only)
+        return result
 
     def ik_all(self, target: FloatArray) -> Any:
         """Every closed-form solution.
@@ -265,12 +280,11 @@ class Robot:
         For N poses (N, 4, 4): ``(q, valid)`` arrays of shapes (N, S, n) and (N, S),
         vectorised (S = 8 for the PUMA); ``valid`` = exists and within the joint limits.
         """
-        from robolang.kinematics.ik.solve import solve_all, solve_all_batch
-
+        ik = _LAZY.get("ik") or _ik_module()
         t = np.asarray(target, dtype=np.float64)
         if t.ndim == 3:
-            return solve_all_batch(self, t)
-        return solve_all(self, t)
+            return ik.solve_all_batch(self, t)
+        return ik.solve_all(self, t)
 
     def config_of(self, q: FloatArray | Iterable[float]) -> ArmConfig:
         """The configuration indicators (ARM, ELBOW, WRIST) of joint values ``q``."""

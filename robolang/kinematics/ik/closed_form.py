@@ -18,14 +18,15 @@ Near it θ6 is taken from the well-conditioned θ4 ± θ6 (see :func:`wrist_zyz`
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
-from dataclasses import dataclass
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
 from functools import partial
 
 import numpy as np
 
 from robolang.kinematics.dh import DHRow, fk_batch
 from robolang.kinematics.ik.types import Arm, ArmConfig, Elbow, Wrist
+from robolang.kinematics.ik.wrap import PRINCIPAL, TIE_BIAS as TIE_BIAS, JointWrap
 from robolang.spatial.types import FloatArray
 
 DEG = math.pi / 180
@@ -39,11 +40,6 @@ WRIST_EPS = 1e-13
 #: Below this |sin θ5| θ6 is taken from the well-conditioned θ4 + θ6 (cos θ5 > 0) or θ6 − θ4
 #: (cos θ5 < 0) minus/plus θ4, not from r31, r32, whose size is sin θ5 (see :func:`wrist_zyz`).
 WRIST_SPLIT = 0.1
-#: Wrapping into a joint's range picks the 2π-equivalent nearest to the reference plus this:
-#: of two equivalents exactly π either side of the reference (a tie, which rounding would break
-#: either way) the one above it, reference + π, is taken, the same in every path (the decision
-#: boundary moves to reference + π + TIE_BIAS, a value no natural pose lands on).
-TIE_BIAS = 3e-10
 
 
 class StructureError(ValueError):
@@ -118,7 +114,11 @@ def wrist_zyz(r36: FloatArray) -> tuple[FloatArray, FloatArray]:
 
 @dataclass(frozen=True)
 class PumaGeometry:
-    """The lengths the PUMA solution uses (m): shoulder offset d2, upper arm a2, forearm."""
+    """The lengths the PUMA solution uses (m): shoulder offset d2, upper arm a2, forearm.
+
+    The derived constants (``forearm``, ``gamma`` and the squares and products the solvers
+    use) are computed once here, by the same operations the solvers once did per pose.
+    """
 
     d1: float
     d2: float
@@ -126,16 +126,22 @@ class PumaGeometry:
     a3: float
     d4: float
     d6: float
+    #: L = √(a3² + d4²), elbow to wrist centre.
+    forearm: float = field(init=False)
+    #: γ = atan2(d4, a3): θ3 = φ + γ, φ the elbow angle of the planar 2-link problem.
+    gamma: float = field(init=False)
+    d2sq: float = field(init=False, repr=False)  # d2·d2
+    a2sq: float = field(init=False, repr=False)  # a2·a2
+    lsq: float = field(init=False, repr=False)  # L·L
+    two_a2l: float = field(init=False, repr=False)  # 2·a2·L
 
-    @property
-    def forearm(self) -> float:
-        """L = √(a3² + d4²), elbow to wrist centre."""
-        return math.hypot(self.a3, self.d4)
-
-    @property
-    def gamma(self) -> float:
-        """γ = atan2(d4, a3): θ3 = φ + γ, φ the elbow angle of the planar 2-link problem."""
-        return math.atan2(self.d4, self.a3)
+    def __post_init__(self) -> None:
+        big_l = math.hypot(self.a3, self.d4)
+        for name, value in (("forearm", big_l), ("gamma", math.atan2(self.d4, self.a3)),
+                            ("d2sq", self.d2 * self.d2),
+                            ("a2sq", self.a2 * self.a2), ("lsq", big_l * big_l),
+                            ("two_a2l", 2 * self.a2 * big_l)):
+            object.__setattr__(self, name, value)
 
     @staticmethod
     def of(rows: tuple[DHRow, ...]) -> PumaGeometry:
@@ -158,98 +164,173 @@ PUMA_CONFIGS = tuple(
 )
 
 
-# Written out in full on purpose: one pass of array arithmetic per branch is what reaches the
-# batched IK target (≥ 300k poses/s); helper functions would copy the (N,) arrays between them.
-def puma_batch(g: PumaGeometry, tf: FloatArray) -> Candidates:  # noqa: PLR0915
+def puma_batch(g: PumaGeometry, tf: FloatArray) -> Candidates:
     """All 8 PUMA branches (RIGHTY/LEFTY × ABOVE/BELOW × NOFLIP/FLIP) for poses (N, 4, 4).
 
-    The equations of :func:`puma_fast.puma_wrapped`, one (N,) array per scalar and the same
-    operations in the same order (so ³R₆ is bit for bit the single-pose one): the wrist needs
-    only six entries of ³R₆ per branch, so they are computed alone (building the (N, 2, 2, 3, 3)
-    matrices and reading them back cost three quarters of the time); the four more that the
-    near-singular wrist needs are computed for those poses only.
+    Principal angles, in [−π, π) (:func:`puma_branches` without a joint range).
+    """
+    q, _, exists = puma_branches(g, tf, (PRINCIPAL,) * 6, (0.0,) * 6)
+    return Candidates(q, np.repeat(exists[:, None], 8, axis=1), PUMA_CONFIGS)
+
+
+#: From this many poses on, a pass that may have nothing to do is first tested for it (the
+#: test is dearer than the pass on fewer).
+SKIP_FROM = 2048
+
+
+def _principal(x: FloatArray, below: bool = True) -> FloatArray:
+    """:func:`_wrap_pi`, skipping the passes no value needs (``below=False``: x ≥ −π known).
+
+    (A masked ufunc, ``where=``, is ten times slower than these.)
+    """
+    big = x.size >= SKIP_FROM
+    high = x >= np.pi
+    if not big or high.any():
+        x = np.where(high, x - 2 * np.pi, x)
+    if below:
+        low = x < -np.pi
+        if not big or low.any():
+            x = np.where(low, x + 2 * np.pi, x)
+    return x
+
+
+#: The signs that make the branches' arrays in one operation each: ARM (RIGHTY, LEFTY) along
+#: the first axis of a (2, 2, N) array, ELBOW (ABOVE, BELOW) along the second.
+_ARM = np.array([1.0, -1.0])[:, None]  # (2, 1)
+_UP_DOWN = np.array([-1.0, 1.0])[:, None]  # e_up = rx − wy, e_dn = rx + wy
+_DOWN_UP = np.array([1.0, -1.0])[:, None]  # f_up = wx + ry, f_dn = wx − ry
+_ARM_2 = np.array([-1.0, 1.0])[:, None, None]  # c23 = ∓ea − fd, s23 = fa ∓ ed (RIGHTY: −)
+_BETA = np.array([[1.0, -1.0], [-1.0, 1.0]])[:, :, None]  # θ2 = plane ± β (sgn = −ARM·ELBOW)
+_T3 = np.array([[0, 1], [1, 0]])  # θ3: γ − φ for RIGHTY,ABOVE and LEFTY,BELOW, else γ + φ
+
+
+# Written out in full on purpose: one pass of array arithmetic for all branches at once is
+# what reaches the batched IK target (≥ 300k poses/s); helpers would copy the arrays around.
+def puma_branches(g: PumaGeometry, tf: FloatArray, wraps: Sequence[JointWrap],  # noqa: PLR0915
+                  ref: Sequence[float], q: FloatArray | None = None,
+                  inside: np.ndarray | None = None) -> tuple[FloatArray, np.ndarray, np.ndarray]:
+    """The 8 PUMA branches of poses (N, 4, 4), wrapped into range nearest ``ref``.
+
+    Returns q (N, 8, 6) in the order of ``PUMA_CONFIGS``, whether each branch exists and is
+    within the joint ranges (N, 8), and whether each pose is reachable (N,); ``q`` and
+    ``inside``, when given, are filled and returned. The equations of
+    :func:`puma_fast.puma_solve`, the same operations in the same order on arrays (2, N) per
+    ARM, (2, 2, N) per ARM and ELBOW and (2, 2, 2, N) per branch, wrapped by the same rules:
+    ³R₆ and every decision on it are bit for bit the single-pose ones, and the angles differ at
+    most by the last bit of numpy's arctan2 against libm's. The wrist needs only six entries of
+    ³R₆ per branch, so they are computed alone; the four more that the near-singular wrist
+    needs, for those poses only.
     """
     n = tf.shape[0]
-    r0 = [np.ascontiguousarray(tf[:, 0, j]) for j in range(3)]
-    r1 = [np.ascontiguousarray(tf[:, 1, j]) for j in range(3)]
-    r2 = [np.ascontiguousarray(tf[:, 2, j]) for j in range(3)]
+    rows = np.ascontiguousarray(tf.reshape(n, 16)[:, :12].T)  # the 12 entries, one row each
+    (r00, r01, r02, m03), (r10, r11, r12, m13), (r20, r21, r22, m23) = rows[:4], rows[4:8], rows[8:]
     d2, a2, a3, d4, big_l = g.d2, g.a2, g.a3, g.d4, g.forearm
-    px = tf[:, 0, 3] - g.d6 * r0[2]
-    py = tf[:, 1, 3] - g.d6 * r1[2]
-    pz = tf[:, 2, 3] - g.d6 * r2[2] - g.d1
-    rho2 = px * px + py * py - d2 * d2
+    px = m03 - g.d6 * r02
+    py = m13 - g.d6 * r12
+    pz = m23 - g.d6 * r22
+    pz -= g.d1
+    rho2 = px * px
+    rho2 += py * py
+    rho2 -= g.d2sq
     rmag = np.sqrt(np.maximum(rho2, 0.0))
-    w = -pz
-    q2 = rmag * rmag + w * w
-    cos_phi = (q2 - a2 * a2 - big_l * big_l) / (2 * a2 * big_l)
+    w = np.negative(pz, out=pz)
+    q2 = rmag * rmag
+    q2 += w * w
+    cos_phi = q2 - g.a2sq
+    cos_phi -= g.lsq
+    cos_phi /= g.two_a2l
     exists = (rho2 >= -REACH_EPS) & (np.abs(cos_phi) <= 1 + REACH_EPS)
-    c = np.clip(cos_phi, -1.0, 1.0)
+    c = np.clip(cos_phi, -1.0, 1.0, out=cos_phi)
     phi_mag = np.arccos(c)
     s_mag = np.sqrt((1.0 - c) * (1.0 + c))
     beta = np.arctan2(big_l * s_mag, a2 + big_l * c)
-    x_el, y_el = big_l + a2 * c, a2 * s_mag  # e(θ23): see puma_fast.puma_wrapped
-    q2b2 = q2 * (x_el * x_el + y_el * y_el)
+    x_el, y_el = big_l + a2 * c, a2 * s_mag  # e(θ23): see puma_fast.puma_solve
+    q2b2 = x_el * x_el
+    q2b2 += y_el * y_el
+    q2b2 = np.multiply(q2, q2b2, out=q2b2)
     flat = ~(q2b2 > 0)
     if flat.any():  # the wrist centre on the shoulder (unreachable): any finite value
-        q2b2 = np.where(flat, 1.0, q2b2)
-    inv = 1.0 / (big_l * np.sqrt(q2b2))
+        q2b2[flat] = 1.0
+    inv = np.sqrt(q2b2, out=q2b2)
+    inv *= big_l
+    inv = np.divide(1.0, inv, out=inv)
     ka, kd = a3 * inv, d4 * inv
-    rx, ry, wx, wy = rmag * x_el, rmag * y_el, w * x_el, w * y_el
-    e_up, e_dn, f_up, f_dn = rx - wy, rx + wy, wx + ry, wx - ry
-    above = (e_up * ka, e_up * kd, f_up * ka, f_up * kd)
-    below = (e_dn * ka, e_dn * kd, f_dn * ka, f_dn * kd)
-    den1 = rmag * rmag + d2 * d2
+    e_el = rmag * x_el + _UP_DOWN * (w * y_el)  # (2, N): ABOVE, BELOW
+    f_el = w * x_el + _DOWN_UP * (rmag * y_el)
+    ea, ed, fa, fd = e_el * ka, e_el * kd, f_el * ka, f_el * kd
+    c23 = _ARM_2 * ea - fd  # (2, 2, N): ARM, ELBOW
+    s23 = fa + _ARM_2 * ed
+    den1 = rmag * rmag
+    den1 += g.d2sq
     no_offset = ~(den1 > 0)
     if no_offset.any():  # no shoulder offset and the wrist on z0 (θ1 arbitrary)
-        den1 = np.where(no_offset, 1.0, den1)
-    inv1 = 1.0 / den1
-    pr, pd, qr, qd = px * rmag, py * d2, py * rmag, px * d2
-    base_angle = np.arctan2(py, px)
-    q = np.empty((n, 2, 2, 2, 6))
-    for ai, arm in enumerate((1.0, -1.0)):  # RIGHTY, LEFTY
-        r = -arm * rmag
-        t1 = base_angle - np.arctan2(d2, r)
-        c1 = (pd - arm * pr) * inv1
-        s1 = (-arm * qr - qd) * inv1
-        if no_offset.any():
-            c1 = np.where(no_offset, np.cos(t1), c1)
-            s1 = np.where(no_offset, np.sin(t1), s1)
-        u0 = [c1 * r0[j] + s1 * r1[j] for j in range(3)]
-        u12 = c1 * r1[2] - s1 * r0[2]
-        plane = np.arctan2(w, r)
-        t1w = _wrap_pi(t1)
-        for ei, (sgn, (ea, ed, fa, fd)) in enumerate(((-arm, above), (arm, below))):  # ABOVE, BELOW
-            t3 = sgn * phi_mag + g.gamma
-            t2 = plane - sgn * beta
-            c23 = -arm * ea - fd
-            s23 = fa - arm * ed
-            v02 = c23 * u0[2] - s23 * r2[2]
-            v12 = u12
-            v22 = s23 * u0[2] + c23 * r2[2]
-            s5 = np.sqrt(v02 * v02 + v12 * v12)
-            t5 = np.arctan2(s5, v22)
-            t4 = np.arctan2(v12, v02)
-            t6 = np.arctan2(s23 * u0[1] + c23 * r2[1], -(s23 * u0[0] + c23 * r2[0]))
-            odd = np.flatnonzero(s5 <= WRIST_SPLIT)
-            if odd.size:  # near the wrist singularity: θ6 from the well-conditioned θ4 ± θ6
-                ck, sk = c23[odd], s23[odd]
-                v00 = ck * u0[0][odd] - sk * r2[0][odd]
-                v01 = ck * u0[1][odd] - sk * r2[1][odd]
-                c1k, s1k = c1[odd], s1[odd]
-                v10 = c1k * r1[0][odd] - s1k * r0[0][odd]
-                v11 = c1k * r1[1][odd] - s1k * r0[1][odd]
-                t4k = np.where(s5[odd] > WRIST_EPS, t4[odd], 0.0)
-                t6k = np.where(v22[odd] > 0, np.arctan2(v10 - v01, v00 + v11) - t4k,
-                               t4k + np.arctan2(v01 + v10, v11 - v00))
-                t4[odd] = t4k
-                t6[odd] = _wrap_pi(t6k)
-            out = q[:, ai, ei]
-            out[:, :, 0] = t1w[:, None]
-            out[:, :, 1] = _wrap_pi(t2)[:, None]
-            out[:, :, 2] = _wrap_pi(t3)[:, None]
-            out[:, 0, 3], out[:, 0, 4], out[:, 0, 5] = t4, t5, t6
-            out[:, 1, 3], out[:, 1, 4], out[:, 1, 5] = _wrap_pi(t4 + np.pi), -t5, _wrap_pi(t6 + np.pi)
-    return Candidates(q.reshape(n, 8, 6), np.repeat(exists[:, None], 8, axis=1), PUMA_CONFIGS)
+        den1[no_offset] = 1.0
+    inv1 = np.divide(1.0, den1, out=den1)
+    r = -_ARM * rmag  # (2, N): RIGHTY, LEFTY
+    t1 = np.arctan2(py, px) - np.arctan2(d2, r)
+    c1 = (py * d2 - _ARM * (px * rmag)) * inv1
+    s1 = (-_ARM * (py * rmag) - px * d2) * inv1
+    if no_offset.any():
+        c1 = np.where(no_offset, np.cos(t1), c1)
+        s1 = np.where(no_offset, np.sin(t1), s1)
+    u00, u01, u02 = c1 * r00 + s1 * r10, c1 * r01 + s1 * r11, c1 * r02 + s1 * r12
+    u12 = c1 * r12 - s1 * r02
+    plane = np.arctan2(w, r)
+    wr1, wr2, wr3, wr4, wr5, wr6 = wraps
+    ref1, ref2, ref3, ref4, ref5, ref6 = (float(v) for v in ref)
+    w1, ok1 = wr1.wrap_batch(_principal(t1), ref1)
+    t3 = np.stack([g.gamma - phi_mag, g.gamma + phi_mag])  # two values over the four branches
+    w3, ok3 = wr3.wrap_batch(_principal(t3), ref3)
+    w2, ok2 = wr2.wrap_batch(_principal(plane[:, None] + _BETA * beta), ref2)
+    u00, u01, u02, u12 = u00[:, None], u01[:, None], u02[:, None], u12[:, None]
+    v02 = c23 * u02 - s23 * r22
+    v22 = s23 * u02 + c23 * r22
+    s5 = v02 * v02
+    s5 += u12 * u12
+    s5 = np.sqrt(s5, out=s5)
+    t5 = np.arctan2(s5, v22)
+    t4 = np.arctan2(np.broadcast_to(u12, v02.shape), v02)
+    t6 = np.arctan2(s23 * u01 + c23 * r21, -(s23 * u00 + c23 * r20))
+    odd = np.flatnonzero(s5 <= WRIST_SPLIT)
+    if odd.size:  # near the wrist singularity: θ6 from the well-conditioned θ4 ± θ6
+        ai, ei, pi = np.unravel_index(odd, s5.shape)
+        ck, sk = c23[ai, ei, pi], s23[ai, ei, pi]
+        v00 = ck * u00[ai, 0, pi] - sk * r20[pi]
+        v01 = ck * u01[ai, 0, pi] - sk * r21[pi]
+        c1k, s1k = c1[ai, pi], s1[ai, pi]
+        v10 = c1k * r10[pi] - s1k * r00[pi]
+        v11 = c1k * r11[pi] - s1k * r01[pi]
+        t4k = np.where(s5[ai, ei, pi] > WRIST_EPS, t4[ai, ei, pi], 0.0)
+        t6k = np.where(v22[ai, ei, pi] > 0, np.arctan2(v10 - v01, v00 + v11) - t4k,
+                       t4k + np.arctan2(v01 + v10, v11 - v00))
+        t4[ai, ei, pi] = t4k
+        t6[ai, ei, pi] = _wrap_pi(t6k)
+    # (2, 2, 2, N): NOFLIP, and FLIP with θ4 and θ6 turned by π (wrapped) and θ5 → −θ5
+    a4 = np.stack([t4, _principal(t4 + np.pi, False)], axis=2)
+    a5 = np.stack([t5, -t5], axis=2)
+    a6 = np.stack([t6, _principal(t6 + np.pi, False)], axis=2)
+    w4, ok4 = wr4.wrap_batch(a4, ref4)
+    w5, ok5 = wr5.wrap_batch(a5, ref5)
+    w6, ok6 = wr6.wrap_batch(a6, ref6)
+    ok123 = ok2 & ok3[_T3]
+    ok123 &= ok1[:, None]
+    ok123 &= exists
+    ok4 &= ok5
+    ok4 &= ok6
+    ok4 &= ok123[:, :, None]
+    q = np.empty((n, 8, 6)) if q is None else q
+    inside = np.empty((n, 8), dtype=bool) if inside is None else inside
+    if not q.flags.c_contiguous:
+        raise ValueError("puma_branches fills a C-contiguous q")
+    by_branch = q.reshape(n, 2, 2, 2, 6)  # a view (q is contiguous): filling it fills q
+    by_branch[..., 0] = w1.T[:, :, None, None]
+    by_branch[..., 1] = w2.transpose(2, 0, 1)[..., None]
+    by_branch[..., 2] = w3[_T3].transpose(2, 0, 1)[..., None]
+    q[:, :, 3] = w4.reshape(8, n).T
+    q[:, :, 4] = w5.reshape(8, n).T
+    q[:, :, 5] = w6.reshape(8, n).T
+    inside[...] = ok4.reshape(8, n).T
+    return q, inside, exists
 
 
 def puma_config_of(g: PumaGeometry, q: FloatArray) -> ArmConfig:

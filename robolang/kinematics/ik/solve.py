@@ -10,14 +10,17 @@ Without ``near`` the robot's ``ready`` posture stands in for the current configu
 from __future__ import annotations
 
 import math
+import struct
+from dataclasses import dataclass
+from itertools import repeat
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from robolang.kinematics.ik import closed_form as cf
-from robolang.kinematics.ik.numeric import MAX_ITERATIONS, RESTARTS, solve_numeric
-from robolang.kinematics.ik.puma_fast import puma_wrapped
+from robolang.kinematics.ik.puma_fast import PumaKernel, puma_solve
 from robolang.kinematics.ik.types import ArmConfig, IKResult, IKSolution, IKStatus
+from robolang.kinematics.ik.wrap import LIMIT_EPS, TWO_PI, JointWrap, joint_wraps
 from robolang.spatial.homogeneous import rigid_inverse
 from robolang.spatial.types import FloatArray
 from robolang.spatial.validate import require_rigid_transform
@@ -25,9 +28,11 @@ from robolang.spatial.validate import require_rigid_transform
 if TYPE_CHECKING:
     from robolang.kinematics.robot import Robot
 
-TWO_PI = 2 * math.pi
-LIMIT_EPS = 1e-9
 SINGULAR_EPS = 1e-6
+#: Batched IK works through this many poses at a time: the temporaries of a chunk stay in the
+#: processor's cache, and the (N, 8, 6) result's scattered writes too (at 10⁵ poses 1.8 times
+#: as fast as in one piece; 4096 and 32768 are slower).
+BATCH_CHUNK = 8192
 #: A closed-form solution of a robot with fewer than 6 joints must reproduce the pose to this.
 POSE_TOL = 1e-9
 
@@ -55,77 +60,51 @@ def _wrap_one(x: float, lo: float, hi: float, ref: float) -> float | None:
     return x + TWO_PI * k
 
 
-def _joint_table(robot: Robot) -> list[tuple[float, float, tuple[float, ...] | None]]:
-    """Per joint: (lower, upper, the 2π shifts that can land a principal angle in range).
-
-    ``None`` for a prismatic joint. Precomputed so that the single-pose path wraps with a
-    few float comparisons per joint (the shifts are those k·2π, k ∈ {−2 … 2}, for which
-    (−π, π] + k·2π meets the range).
-    """
-    cached = robot._cache.get("joint_table")
+def _wraps(robot: Robot) -> tuple[JointWrap, ...]:
+    """Each joint's wrapping rule (:mod:`robolang.kinematics.ik.wrap`), computed once."""
+    cached: tuple[JointWrap, ...] | None = robot._cache.get("wraps")
     if cached is None:
-        cached = []
-        for j in robot.joints:
-            if j.joint_type.value == "revolute":
-                shifts = tuple(k * TWO_PI for k in (0, -1, 1, -2, 2)
-                               if k * TWO_PI - math.pi <= j.upper + LIMIT_EPS
-                               and k * TWO_PI + math.pi >= j.lower - LIMIT_EPS)
-                cached.append((j.lower - LIMIT_EPS, j.upper + LIMIT_EPS, shifts))
-            else:
-                cached.append((j.lower - LIMIT_EPS, j.upper + LIMIT_EPS, None))
-        robot._cache["joint_table"] = cached
+        cached = robot._cache["wraps"] = joint_wraps(robot.joints)
     return cached
 
 
-def _wrap_fast(q: tuple[float, ...] | list[float], table: list[tuple[float, float,
-               tuple[float, ...] | None]], ref: list[float]) -> tuple[list[float], bool, float]:
-    """Wrap principal angles into range nearest ``ref``: (values, all inside, distance²).
-
-    Nearest to ``ref + TIE_BIAS``: a tie (π from ``ref``) goes to ``ref + π`` (see ``cf.TIE_BIAS``).
-    """
+def _wrap_all(q: tuple[float, ...] | list[float], wraps: tuple[JointWrap, ...],
+              ref: list[float]) -> tuple[list[float], bool, float]:
+    """Principal angles wrapped into range nearest ``ref``: (values, all inside, distance²)."""
     out = []
     inside = True
     dist = 0.0
-    for x, (lo, hi, shifts), r in zip(q, table, ref, strict=True):
-        if shifts is None:
-            if not lo <= x <= hi:
-                inside = False
-        else:
-            best = None
-            best_d = 0.0
-            rb = r + cf.TIE_BIAS
-            for s in shifts:
-                v = x + s
-                if lo <= v <= hi:
-                    d = abs(v - rb)
-                    if best is None or d < best_d:
-                        best, best_d = v, d
-            if best is None:
-                inside = False
-            else:
-                x = best
-        out.append(x)
-        dist += (x - r) * (x - r)
+    for x, rule, r in zip(q, wraps, ref, strict=True):
+        v, ok = rule.wrap(x, r)
+        inside = inside and ok
+        out.append(v)
+        dist += (v - r) * (v - r)
     return out, inside, dist
 
 
 def _rigid_rows(t: FloatArray) -> list[list[float]] | None:
     """``t.tolist()`` when ``t`` is a rigid transform to 1e-6 (a pure-float test), else None.
 
-    None only means "not shown rigid here": the caller then validates properly (so huge
-    finite entries, which make the finiteness sum overflow, are merely slower).
+    The test of ``require_rigid_transform``: finite, |RᵀR − I| ≤ 1e-6 entry by entry,
+    det R > 0 (not a reflection), bottom row 0 0 0 1. None only means "not shown rigid here":
+    the caller then validates properly (so huge finite entries, which make the finiteness sum
+    overflow, are merely slower).
     """
-    m = t.tolist() if isinstance(t, np.ndarray) and t.shape == (4, 4) else None
-    if m is None or m[3] != [0.0, 0.0, 0.0, 1.0]:
+    if t.shape != (4, 4):
+        return None
+    m = t.tolist()
+    if m[3] != [0.0, 0.0, 0.0, 1.0]:
         return None
     (a, b, c, x), (d, e, f, y), (g, h, k, z) = m[0], m[1], m[2]
     if not math.isfinite(a + b + c + d + e + f + g + h + k + x + y + z):
         return None
-    if (abs(a * a + d * d + g * g - 1.0) > 1e-6 or abs(b * b + e * e + h * h - 1.0) > 1e-6
-            or abs(c * c + f * f + k * k - 1.0) > 1e-6 or abs(a * b + d * e + g * h) > 1e-6
-            or abs(a * c + d * f + g * k) > 1e-6 or abs(b * c + e * f + h * k) > 1e-6):
+    tol = 1e-6
+    if not (-tol <= a * a + d * d + g * g - 1.0 <= tol and -tol <= b * b + e * e + h * h - 1.0 <= tol
+            and -tol <= c * c + f * f + k * k - 1.0 <= tol and -tol <= a * b + d * e + g * h <= tol
+            and -tol <= a * c + d * f + g * k <= tol and -tol <= b * c + e * f + h * k <= tol):
         return None
-    return m if abs(a * e - d * b - k) < 1e-6 else None  # a right-handed frame: z = x × y
+    # orthonormal to 1e-6, det R is ±1 to 1e-5: its sign tells a rotation from a reflection
+    return m if c * (d * h - g * e) + f * (g * b - a * h) + k * (a * e - d * b) > 0 else None
 
 
 # ------------------------------------------------------------------------------ candidates
@@ -254,6 +233,14 @@ def _check_config(robot: Robot, config: ArmConfig) -> None:
             raise ValueError(f"{robot.name} has no {name} indicator")
 
 
+def _check_near(robot: Robot, near: FloatArray | None) -> FloatArray:
+    """``near`` as a float array of one value per joint (default: the ready posture)."""
+    ref = _default_near(robot) if near is None else np.asarray(near, dtype=np.float64)
+    if ref.shape != (robot.dof,):
+        raise ValueError(f"near must have {robot.dof} joint values, got shape {ref.shape}")
+    return ref
+
+
 def solve(robot: Robot, target: FloatArray, config: ArmConfig | None = None,
           near: FloatArray | None = None, position_only: bool = False) -> IKResult:
     """Inverse kinematics of one world ← tool pose; see the module docstring."""
@@ -261,16 +248,15 @@ def solve(robot: Robot, target: FloatArray, config: ArmConfig | None = None,
     rows = _rigid_rows(t)
     if rows is None:
         t = require_rigid_transform(t)  # raises with the reason (or passes a looser matrix)
-    ref = _default_near(robot) if near is None else np.asarray(near, dtype=np.float64)
-    if ref.shape != (robot.dof,):
-        raise ValueError(f"near must have {robot.dof} joint values, got shape {ref.shape}")
+    fast = _puma_path(robot)
+    if fast is not None and not position_only:
+        return _solve_puma(robot, fast, t, rows, near, config)
+    ref = _check_near(robot, near)
     if config is not None:
         _check_config(robot, config)
     solver = _solver(robot)
     if solver == "numeric" or (position_only and robot.dof >= 6):
         return _solve_numeric(robot, t, ref, position_only)
-    if solver == "puma560":
-        return _solve_puma(robot, t, ref, config, rows, position_only)
     tf = to_frame0_flange(robot, t)
     if solver == "planar2" and not position_only:
         q_pose = cf.planar2_full_pose(robot.rows, tf)
@@ -290,55 +276,133 @@ def solve(robot: Robot, target: FloatArray, config: ArmConfig | None = None,
             return IKResult(IKStatus.UNREACHABLE, None, None, str(mismatch[0]))
         raw = [raw[k] for k in keep]
         configs = tuple(configs[k] for k in keep)
-    table = _joint_table(robot)
+    wraps = _wraps(robot)
     ref_list = ref.tolist()
     sols: list[IKSolution] = []
     wrapped_all: list[tuple[FloatArray, ArmConfig, bool, float]] = []
     for q, cfg in zip(raw, configs, strict=True):
-        values, inside, dist = _wrap_fast(q, table, ref_list)
+        values, inside, dist = _wrap_all(q, wraps, ref_list)
         wq = np.array(values)
         sols.append(IKSolution(wq, cfg, inside))
         wrapped_all.append((wq, cfg, inside, dist))
     return _select(robot, tf, ref, config, sols, wrapped_all, position_only)
 
 
-def _puma_raw(robot: Robot, t: FloatArray, ref: FloatArray, rows: list[list[float]] | None = None) -> tuple[
-        FloatArray, FloatArray, list[bool], list[float], bool]:
-    """The PUMA's 8 wrapped solutions of one world ← tool pose: (tf, q (8, 6), inside, d², exists).
+# ------------------------------------------------------------------------------ the PUMA's fast path
+
+
+@dataclass(frozen=True, slots=True)
+class _PumaPath:
+    """What one PUMA pose needs besides the pose, computed once per robot."""
+
+    kernel: PumaKernel
+    ready: FloatArray  # the default ``near``
+    ready_list: list[float]
+    plain: bool  # no base and no tool: the pose is the solvers' frame-0 flange pose
+    #: Per requested configuration, the branches (of PUMA_CONFIGS) it admits.
+    picks: dict[ArmConfig | None, tuple[bool, ...]]
+
+
+def _puma_path(robot: Robot) -> _PumaPath | None:
+    """The robot's PUMA fast path (cached), or None when its solver is another one."""
+    cache = robot._cache
+    if "puma_path" in cache:
+        found: _PumaPath | None = cache["puma_path"]
+        return found
+    closed = _closed_form(robot)
+    path = None
+    if closed is not None and closed.puma is not None:
+        ready = _default_near(robot)
+        path = _PumaPath(PumaKernel(closed.puma, _wraps(robot)), ready, ready.tolist(),
+                         robot.base_or_none() is None and robot.tool_or_none() is None,
+                         {None: (True,) * len(cf.PUMA_CONFIGS)})
+    cache["puma_path"] = path
+    return path
+
+
+def _pick(path: _PumaPath, config: ArmConfig | None) -> tuple[bool, ...]:
+    found = path.picks.get(config)
+    if found is None:
+        assert config is not None
+        found = path.picks[config] = tuple(config.matches(c) for c in cf.PUMA_CONFIGS)
+    return found
+
+
+def _puma_pose(robot: Robot, path: _PumaPath, t: FloatArray,
+               rows: list[list[float]] | None) -> tuple[FloatArray, list[list[float]]]:
+    """The frame-0 flange pose of world ← tool ``t``: as an array and as nested lists.
 
     ``rows`` is ``t.tolist()`` if the caller has it (used when there is no base or tool).
     """
-    if rows is not None and robot.base_or_none() is None and robot.tool_or_none() is None:
-        tf, m = t, rows
+    if rows is not None and path.plain:
+        return t, rows
+    tf = to_frame0_flange(robot, t)
+    return tf, tf.tolist()
+
+
+_new_tuple = tuple.__new__
+_pack48 = struct.Struct("48d").pack
+
+
+def _puma_solutions(out: list[float], inside: list[bool]) -> list[IKSolution]:
+    """The 8 solutions as records, their q rows of one (8, 6) array."""
+    # packed and wrapped: half the time of np.array(out) (which inspects every element)
+    q = np.frombuffer(bytearray(_pack48(*out))).reshape(8, 6)
+    # tuple.__new__ straight: a NamedTuple's own __new__ is a Python-level function
+    return list(map(_new_tuple, repeat(IKSolution, 8), zip(q, cf.PUMA_CONFIGS, inside, strict=True)))
+
+
+def _solve_puma(robot: Robot, path: _PumaPath, t: FloatArray, rows: list[list[float]] | None,
+                near: FloatArray | None, config: ArmConfig | None) -> IKResult:
+    """:func:`solve` for a PUMA (no ``position_only``): one fused kernel, records made once."""
+    if near is None:
+        ref, ref_list = path.ready, path.ready_list
     else:
-        tf = to_frame0_flange(robot, t)
-        m = tf.tolist()
-    q, inside, dists, exists = puma_wrapped(_puma(robot), m, _joint_table(robot), ref.tolist())
-    return tf, np.array(q), inside, dists, exists
-
-
-def _solve_puma(robot: Robot, t: FloatArray, ref: FloatArray, config: ArmConfig | None,
-                rows: list[list[float]] | None, position_only: bool) -> IKResult:
-    tf, q, ins, dists, exists = _puma_raw(robot, t, ref, rows)
+        ref = _check_near(robot, near)
+        ref_list = ref.tolist()
+    tf, m = _puma_pose(robot, path, t, rows)
+    out, inside, exists, best, best_d = puma_solve(path.kernel, m, ref_list, _pick(path, config))
     if not exists:
         return IKResult(IKStatus.UNREACHABLE, None, None, _unreachable_message(robot, tf))
-    sols = list(map(IKSolution, q, cf.PUMA_CONFIGS, ins))
-    wrapped = [(q[k], cfg, ins[k], dists[k]) for k, cfg in enumerate(cf.PUMA_CONFIGS)]
-    return _select(robot, tf, ref, config, sols, wrapped, position_only)
+    if best < 0 or not math.isfinite(best_d):  # (a non-finite near makes every distance so)
+        if not all(map(math.isfinite, ref_list)):
+            raise ValueError(f"near must be finite joint values, not {', '.join(f'{v:g}' for v in ref)}")
+        if best < 0:
+            sols = _puma_solutions(out, inside)
+            wrapped = [(s.q, s.config, s.within_limits, _distance(s.q, ref_list)) for s in sols]
+            return _select(robot, tf, ref, config, sols, wrapped, False)
+        raise ValueError(f"near ({', '.join(f'{v:g}' for v in ref)}) is too far from the joint "
+                         "ranges to tell which solution is nearest")
+    row = out[6 * best:6 * best + 6]
+    cfg = cf.PUMA_CONFIGS[best]
+    g = path.kernel.geometry
+    t2, t3, t5 = row[1], row[2], row[4]
+    if (abs(math.sin(t5)) < SINGULAR_EPS
+            or abs(g.a2 * math.cos(t2) + g.a3 * math.cos(t2 + t3) + g.d4 * math.sin(t2 + t3)) < SINGULAR_EPS
+            or abs(math.sin(t3 - g.gamma)) < SINGULAR_EPS):  # names the singularity
+        return _finish(robot, tf, np.array(row), cfg, ref, tuple(_puma_solutions(out, inside)), False)
+    return IKResult.deferred(IKStatus.OK, np.array(row), cfg, "",
+                             lambda: tuple(_puma_solutions(out, inside)))
+
+
+def _distance(q: FloatArray, ref: list[float]) -> float:
+    return sum((float(v) - r) * (float(v) - r) for v, r in zip(q, ref, strict=True))
 
 
 def solve_all(robot: Robot, target: FloatArray) -> list[IKSolution]:
     """Every closed-form solution of one pose, wrapped toward the ready posture (ik_all)."""
     t = np.asarray(target, dtype=np.float64)
-    if _solver(robot) != "puma560":
+    path = _puma_path(robot)
+    if path is None:
         return list(solve(robot, t).solutions)
     rows = _rigid_rows(t)
     if rows is None:
         t = require_rigid_transform(t)
-    _, q, inside, _, exists = _puma_raw(robot, t, _default_near(robot), rows)
+    _, m = _puma_pose(robot, path, t, rows)
+    out, inside, exists, _, _ = puma_solve(path.kernel, m, path.ready_list, None)
     if not exists:
         return []
-    return list(map(IKSolution, q, cf.PUMA_CONFIGS, inside))
+    return _puma_solutions(out, inside)
 
 
 def _select(robot: Robot, tf: FloatArray, ref: FloatArray, config: ArmConfig | None,
@@ -433,6 +497,9 @@ def _finish(robot: Robot, tf: FloatArray, q: FloatArray, cfg: ArmConfig, ref: Fl
 
 
 def _solve_numeric(robot: Robot, t: FloatArray, ref: FloatArray, position_only: bool) -> IKResult:
+    # imported here: the numeric solver brings Pinocchio (~0.1 s), which closed forms never need
+    from robolang.kinematics.ik.numeric import MAX_ITERATIONS, RESTARTS, solve_numeric
+
     base = robot.base_or_none()
     target0 = t if base is None else rigid_inverse(base) @ t
     res = solve_numeric(robot, target0, ref, position_only)
@@ -447,33 +514,19 @@ def _solve_numeric(robot: Robot, t: FloatArray, ref: FloatArray, position_only: 
 
 
 def wrap_principal_batch(q: FloatArray, robot: Robot, ref: FloatArray) -> tuple[FloatArray, np.ndarray]:
-    """Each revolute joint of the solvers' principal angles → its 2π-equivalent within range nearest ``ref``.
+    """Each joint of the solvers' principal values → its value within range nearest ``ref``.
 
     ``q`` (…, n) is changed in place; returns it and a mask (…) of the rows whose every joint is
-    within its range. Per joint, only the 2π shifts of :func:`_joint_table` can land a
-    principal angle in range, so a joint with one shift (most of them) is a range test and the
-    others pick the nearest of two or three (to ``ref + TIE_BIAS``, as the single-pose path:
-    a tie π from ``ref`` goes to ``ref + π``). Invalid rows keep their principal values, as the
-    single-pose path does.
+    within its range. The rules of :mod:`robolang.kinematics.ik.wrap`, those of the
+    single-pose paths (a tie π from ``ref`` goes to ``ref + π``); rows outside keep their
+    principal values, as the single-pose path does.
     """
     inside = np.ones(q.shape[:-1], dtype=bool)
-    for j, (lo, hi, shifts) in enumerate(_joint_table(robot)):
+    for j, rule in enumerate(_wraps(robot)):
         x = np.ascontiguousarray(q[..., j])  # strided columns make every operation 3x slower
-        if shifts is None or shifts == (0.0,):
-            inside &= (x >= lo) & (x <= hi)
-            continue
-        best = x.copy()
-        best_d = np.full(x.shape, np.inf)
-        rb = float(ref[j]) + cf.TIE_BIAS
-        for s in shifts:
-            v = x + s
-            d = np.abs(v - rb)
-            d[(v < lo) | (v > hi)] = np.inf
-            better = d < best_d
-            np.copyto(best, v, where=better)
-            np.copyto(best_d, d, where=better)
-        inside &= best_d < np.inf
-        q[..., j] = best
+        v, ok = rule.wrap_batch(x, float(ref[j]))
+        inside &= ok
+        q[..., j] = v
     return q, inside
 
 
@@ -482,7 +535,16 @@ def solve_all_batch(robot: Robot, targets: FloatArray,
     """Every closed-form solution of N poses: q (N, S, n) and valid (N, S) (exists, in limits)."""
     ts = np.asarray(targets, dtype=np.float64)
     tf = to_frame0_flange(robot, ts)
-    c = candidates_batch(robot, tf)
     ref = _default_near(robot) if near is None else np.asarray(near, dtype=np.float64)
-    q, inside = wrap_principal_batch(np.array(c.q, dtype=np.float64), robot, ref)
+    path = _puma_path(robot)
+    if path is not None:  # the wrapping fused in: the shared joints wrapped once
+        n = tf.shape[0]
+        q, valid = np.empty((n, 8, 6)), np.empty((n, 8), dtype=bool)
+        g, wraps, ref_list = path.kernel.geometry, path.kernel.wraps, ref.tolist()
+        for start in range(0, n, BATCH_CHUNK):
+            end = start + BATCH_CHUNK
+            cf.puma_branches(g, tf[start:end], wraps, ref_list, q[start:end], valid[start:end])
+        return q, valid
+    c = candidates_batch(robot, tf)
+    q, inside = wrap_principal_batch(c.q, robot, ref)  # c.q is this call's own array
     return q, c.exists & inside

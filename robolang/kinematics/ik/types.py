@@ -14,9 +14,10 @@ equations, for the PUMA's table (see docs/pages/inverse-kinematics.md):
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from enum import Enum
-from typing import NamedTuple
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from robolang.spatial.types import FloatArray
 
@@ -116,6 +117,10 @@ class IKResult:
     ``q`` is the chosen solution (SI) when one exists (also for SINGULAR and DEGENERATE,
     where it is a representative), else ``None``; ``message`` explains any status but OK
     in the user's units (mm, degrees); ``solutions`` lists every candidate considered.
+
+    A result made by :meth:`deferred` builds ``solutions`` on first access: most callers
+    (a Cartesian path, a guarded move) only read ``q``, and eight records with their arrays
+    cost a quarter of a PUMA pose.
     """
 
     status: IKStatus
@@ -125,8 +130,44 @@ class IKResult:
     solutions: tuple[IKSolution, ...] = ()
     residual: float = 0.0
     iterations: int = 0
+    _pending: Callable[[], tuple[IKSolution, ...]] | None = field(
+        default=None, init=False, repr=False, compare=False)
 
     @property
     def success(self) -> bool:
         """True when ``q`` reaches the pose exactly and is not at a singularity."""
         return self.status is IKStatus.OK
+
+    @staticmethod
+    def deferred(status: IKStatus, q: FloatArray | None, config: ArmConfig | None, message: str,
+                 solutions: Callable[[], tuple[IKSolution, ...]]) -> IKResult:
+        """A result whose ``solutions`` are ``solutions()``, called on first access."""
+        out = _new(IKResult)
+        # the slots' own setters: the frozen class's __setattr__ refuses, object.__setattr__
+        # (what the generated __init__ uses) looks each name up
+        _SET_STATUS(out, status)
+        _SET_Q(out, q)
+        _SET_CONFIG(out, config)
+        _SET_MESSAGE(out, message)
+        _SET_RESIDUAL(out, 0.0)
+        _SET_ITERATIONS(out, 0)
+        _SET_PENDING(out, solutions)  # the slot "solutions" stays unset until asked for
+        return out
+
+    if not TYPE_CHECKING:  # hidden from mypy, which would then accept any attribute name
+
+        def __getattr__(self, name: str) -> Any:
+            # called only when a slot is unset: "solutions" of a deferred result
+            make = self._pending if name == "solutions" else None
+            if make is None:
+                raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+            value = make()
+            object.__setattr__(self, "solutions", value)
+            object.__setattr__(self, "_pending", None)
+            return value
+
+
+_new = object.__new__
+_SET_STATUS, _SET_Q, _SET_CONFIG, _SET_MESSAGE, _SET_RESIDUAL, _SET_ITERATIONS, _SET_PENDING = (
+    IKResult.__dict__[name].__set__
+    for name in ("status", "q", "config", "message", "residual", "iterations", "_pending"))
