@@ -123,6 +123,9 @@ def run_cases(
         return
     client, cluster = _client(where)
     try:
+        # every worker imports what a run needs first (about a second of imports): left to the
+        # first case on each worker, it showed as that case's time and held back its runs
+        client.run(_preload)
         keys = [f"{key}-case-{c.index}" for c in cases]
         futures = client.map(fn, list(cases), key=keys, retries=1, pure=False)
         by_key = {f.key: c for f, c in zip(futures, cases, strict=True)}
@@ -132,6 +135,17 @@ def run_cases(
             future.release()
     finally:
         _close(client, cluster)
+
+
+def _preload() -> None:
+    """On a worker: import the front ends, the runtime and both backends' modules."""
+    import robolang.al.check
+    import robolang.aml
+    import robolang.app.running
+    import robolang.backends.bullet
+    import robolang.runtime.run
+
+    del robolang
 
 
 def _row(future: Any, case: Case) -> dict[str, Any]:

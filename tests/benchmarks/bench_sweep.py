@@ -68,6 +68,33 @@ def plain_run_s(repeats: int) -> float:
     return statistics.median(times)
 
 
+def _loop(_: int) -> int:
+    total = 0
+    for i in range(4_000_000):
+        total += i * i
+    return total
+
+
+def machine_speedup() -> float:
+    """The machine's own: four pure-Python loops one after another against two processes.
+
+    The peer of the sweep's figure, measured in the same run: a 2-core VM whose other guests
+    take CPU time cannot give two processes twice the speed of one, whatever runs in them.
+    """
+    import multiprocessing
+
+    t0 = time.perf_counter()
+    for _ in range(4):
+        _loop(0)
+    sequential = time.perf_counter() - t0
+    with multiprocessing.get_context("spawn").Pool(2) as pool:
+        pool.map(_loop, [0, 0])
+        t0 = time.perf_counter()
+        pool.map(_loop, [0] * 4)
+        parallel = time.perf_counter() - t0
+    return sequential / parallel
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer runs (a smoke test of the script)")
@@ -113,7 +140,8 @@ def main() -> int:
             f"{len(cases)} runs of {PROGRAM.name} (kinematic): a plain run {plain:.3f} s; one after another "
             f"{sequential:.2f} s; on 2 workers {parallel:.2f} s (the cluster started in {start:.1f} s)"
         )
-        say(f"speed-up: target >= {SPEEDUP}x, measured {speedup:.2f}x")
+        say(f"speed-up: target >= {SPEEDUP}x, measured {speedup:.2f}x (the machine's own, pure-Python "
+            f"loops on 2 processes: {machine_speedup():.2f}x)")
         say(
             f"overhead per run: target <= {OVERHEAD:.0%} of a run, measured {overhead:+.1%} "
             f"({(parallel * 2 / len(cases) - plain) * 1000:+.0f} ms on a {plain * 1000:.0f} ms run)"
