@@ -8,6 +8,7 @@ file required twice is included once.
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -36,19 +37,27 @@ def parse_source(source: SourceFile) -> tuple[n.Program, list[Diagnostic]]:
     return parse_program(source)
 
 
+#: How a file is parsed: its program and its warnings (a syntax error raises RobolangError).
+Parse = Callable[[SourceFile], tuple[n.Program, list[Diagnostic]]]
+
+
 class _Loader:
-    def __init__(self, root: Path, allow_outside: bool) -> None:
+    def __init__(self, root: Path, allow_outside: bool, main: SourceFile | None = None,
+                 parse_main: Parse = parse_source) -> None:
         self.root = root.resolve()
         self.allow_outside = allow_outside
         self.result = Loaded(None)
         self.seen: set[Path] = set()
         self.stack: list[Path] = []
         self.may_require = True
+        self.main = main
+        self.parse_main = parse_main
 
     def load(self, source: SourceFile) -> n.Program | None:
         self.result.sources[source.name] = source
+        parse = self.parse_main if source is self.main else parse_source
         try:
-            program, warnings = parse_source(source)
+            program, warnings = parse(source)
         except RobolangError as exc:
             self.result.diagnostics.extend(exc.diagnostics)
             return None
@@ -168,10 +177,14 @@ def _display_name(path: Path) -> str:
         return str(path)
 
 
-def load(source: SourceFile, allow_outside: bool = False) -> Loaded:
-    """Parse ``source`` and everything it REQUIREs; syntax errors become diagnostics."""
+def load(source: SourceFile, allow_outside: bool = False, parse_main: Parse = parse_source) -> Loaded:
+    """Parse ``source`` and everything it REQUIREs; syntax errors become diagnostics.
+
+    ``parse_main`` parses ``source`` itself (the language server's incremental parse); the
+    files it REQUIREs are always parsed whole.
+    """
     root = source.path.parent if source.path is not None else Path.cwd()
-    loader = _Loader(root, allow_outside)
+    loader = _Loader(root, allow_outside, source, parse_main)
     if source.path is not None:
         loader.seen.add(source.path.resolve())
     loader.result.program = loader.load(source)

@@ -12,13 +12,12 @@ from __future__ import annotations
 import contextlib
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 from robolang.al import nodes as n
 from robolang.al.check import Checker
 from robolang.al.check.symbols import AlScope
-from robolang.al.loader import Loaded, _Loader
+from robolang.al.loader import load
 from robolang.aml.check.checker import AmlChecker
 from robolang.checking import Scope, VarSym
 from robolang.diagnostics import Diagnostic, RobolangError
@@ -94,43 +93,6 @@ class _AmlRecorder(AmlChecker):
         return out
 
 
-class _CachedLoader(_Loader):
-    """The REQUIRE loader, with the main file's syntax tree from a :class:`StatementCache`."""
-
-    def __init__(self, main: SourceFile, cache: StatementCache) -> None:
-        root = main.path.parent if main.path is not None else Path.cwd()
-        super().__init__(root, False)
-        self.main = main
-        self.cache = cache
-
-    def load(self, source: SourceFile) -> n.Program | None:
-        if source is not self.main:
-            return super().load(source)
-        self.result.sources[source.name] = source
-        try:
-            program, warnings = self.cache.parse(source)
-        except RobolangError as exc:
-            self.result.diagnostics.extend(exc.diagnostics)
-            return None
-        self.result.diagnostics.extend(warnings)
-        if source.path is not None:
-            self.stack.append(source.path.resolve())
-        base = source.path.parent if source.path is not None else Path.cwd()
-        self.may_require = "require" in source.text.lower()
-        body = self._splice(program.body, base, level=0)
-        if source.path is not None:
-            self.stack.pop()
-        return n.Program(program.file, body, program.span)
-
-
-def _load(source: SourceFile, cache: StatementCache) -> Loaded:
-    loader = _CachedLoader(source, cache)
-    if source.path is not None:
-        loader.seen.add(source.path.resolve())
-    loader.result.program = loader.load(source)
-    return loader.result
-
-
 def analyse_al(
     source: SourceFile, frames: tuple[str, ...], cache: StatementCache | None = None
 ) -> Analysis:
@@ -138,7 +100,7 @@ def analyse_al(
     cache = cache or StatementCache()
     try:
         with front_end_pass():
-            loaded = _load(source, cache)
+            loaded = load(source, parse_main=cache.parse)
             if loaded.program is None or any(d.is_error for d in loaded.diagnostics):
                 return Analysis(
                     "al",
