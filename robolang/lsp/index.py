@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from robolang.al import nodes as n
+from robolang.al.check.declarations import labelled_monitors
 from robolang.aml import nodes as m
 from robolang.lsp.analysis import Key, key_of
 from robolang.source import Span
@@ -164,7 +165,7 @@ class _AlWalk:
             self.scopes.define(stmt.name.name, "procedure", stmt.name.span, container=self.procedure)
         elif isinstance(stmt, n.DimensionDecl):
             self.scopes.define(stmt.name.name, "dimension", stmt.name.span)
-        for labelled in _labelled(stmt):
+        for labelled in labelled_monitors(stmt):
             self.scopes.define(labelled.label.name, "label", labelled.label.span, container=self.procedure)
 
     def type_spec(self, spec: n.TypeSpec | None) -> None:
@@ -331,22 +332,6 @@ def _flatten(body: Sequence[Any]) -> list[Any]:
         else:
             out.append(stmt)
     return out
-
-
-def _labelled(stmt: Any) -> Iterable[n.Labelled]:
-    """Labelled monitors of ``stmt`` that belong to the enclosing block (as the checker hoists them)."""
-    if isinstance(stmt, n.Labelled):
-        if isinstance(stmt.stmt, n.Monitor):
-            yield stmt
-    elif isinstance(stmt, n.If):
-        yield from _labelled(stmt.then)
-        if stmt.else_ is not None:
-            yield from _labelled(stmt.else_)
-    elif isinstance(stmt, n.While | n.For):
-        yield from _labelled(stmt.body)
-    elif isinstance(stmt, n.DoUntil | n.Cobegin):
-        for s in stmt.body if isinstance(stmt, n.DoUntil) else stmt.branches:
-            yield from _labelled(s)
 
 
 # ---- AML ----------------------------------------------------------------------------------

@@ -88,3 +88,20 @@ def test_an_edit_inside_one_statement_is_incremental() -> None:
             )
         )
     assert cache.reused == 2
+
+
+def test_a_labelled_monitor_in_a_case_arm_is_a_label_of_the_block() -> None:
+    """The index takes the checker's rule for where labelled monitors belong (CASE arms too)."""
+    from robolang.al import check_text
+    from robolang.al.loader import load
+    from robolang.lsp.index import build_index
+    from robolang.source import SourceFile
+
+    text = ("BEGIN SCALAR n; n ← 0;\n"
+            "CASE n OF BEGIN bump: ON FORCE(zhat) > 10*ounces DO PRINT(\"b\") END;\n"
+            "ENABLE bump END\n")
+    checked = check_text(text, "<case>")
+    assert not [d for d in checked.diagnostics if d.is_error]
+    index = build_index("al", load(SourceFile("<case>", text)).program)
+    labels = [d for d in index.definitions if d.kind == "label"]
+    assert [(d.name, d.span.line) for d in labels] == [("bump", 2)]

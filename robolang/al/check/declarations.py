@@ -95,7 +95,7 @@ def _hoist(chk: Checker, stmt: n.Stmt, scope: AlScope) -> list[Hoisted]:
             out.append((sym, bounds, item.span))
     elif isinstance(stmt, n.ProcDecl):
         _declare_procedure(chk, stmt, scope)
-    for labelled in _labelled_monitors(stmt):
+    for labelled in labelled_monitors(stmt):
         label = labelled.label
         chk.declare(scope, label, LabelSym(label.name, next(chk.monitor_uids), label.span))
     return out
@@ -110,26 +110,29 @@ def _declare_procedure(chk: Checker, stmt: n.ProcDecl, scope: AlScope) -> None:
     chk.declare(scope, stmt.name, ProcSym(stmt.name.name, chk.uid(), params, result, stmt.name.span))
 
 
-def _labelled_monitors(stmt: n.Stmt) -> Iterable[n.Labelled]:
-    """Labelled monitors in ``stmt`` that belong to the enclosing block (not to an inner block)."""
+def labelled_monitors(stmt: n.Stmt) -> Iterable[n.Labelled]:
+    """Labelled monitors in ``stmt`` that belong to the enclosing block (not to an inner block).
+
+    The checker declares them in that block; the language server resolves their labels alike.
+    """
     if isinstance(stmt, n.Labelled):
         if isinstance(stmt.stmt, n.Monitor):
             yield stmt
     elif isinstance(stmt, n.If):
-        yield from _labelled_monitors(stmt.then)
+        yield from labelled_monitors(stmt.then)
         if stmt.else_ is not None:
-            yield from _labelled_monitors(stmt.else_)
+            yield from labelled_monitors(stmt.else_)
     elif isinstance(stmt, n.While | n.For):
-        yield from _labelled_monitors(stmt.body)
+        yield from labelled_monitors(stmt.body)
     elif isinstance(stmt, n.DoUntil):
         for s in stmt.body:
-            yield from _labelled_monitors(s)
+            yield from labelled_monitors(s)
     elif isinstance(stmt, n.Case):
         for item in stmt.items:
-            yield from _labelled_monitors(item.body)
+            yield from labelled_monitors(item.body)
     elif isinstance(stmt, n.Cobegin):
         for s in stmt.branches:
-            yield from _labelled_monitors(s)
+            yield from labelled_monitors(s)
 
 
 def _declare_dimension(chk: Checker, stmt: n.DimensionDecl) -> None:
