@@ -315,9 +315,10 @@ def synthesize_file(path_text: str, cell_name: str | Cell | None, view: RunView)
     except (OSError, UnicodeDecodeError) as exc:
         raise BadInput(f"cannot read {path_text}: {getattr(exc, 'strerror', None) or exc}") from None
     try:
-        cell = load_cell(cell_name) if isinstance(cell_name, str) and cell_name else None
-        if cell_name is not None and not isinstance(cell_name, str):
-            cell = cell_name
+        if isinstance(cell_name, str):
+            cell = load_cell(cell_name) if cell_name else None
+        else:
+            cell = cell_name  # a cell already built (a sweep's), or None: the task's WORLD
     except CellError as exc:
         raise BadInput(str(exc)) from None
     try:
